@@ -1,0 +1,38 @@
+# The two commands: `make book` (execute the chapters, build the HTML) and `make test`.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: install book execute html test lint clean
+
+install: $(STAMP)
+
+$(STAMP): requirements.txt constraints.txt pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt -c constraints.txt
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
+	touch $(STAMP)
+
+## Execute every chapter notebook with papermill into book/chapters/, then build the HTML.
+book: install
+	$(BIN)/suspension book
+
+## Only build the HTML from the committed executed notebooks (no execution).
+html: install
+	$(BIN)/suspension book --no-execute
+
+## The whole test suite: unit tests, nbval over book/chapters, the built book in Chromium.
+test: install
+	$(BIN)/suspension book --no-execute --quiet
+	$(BIN)/python -m pytest -q tests
+	$(BIN)/python -m pytest -q --nbval-lax -p no:cacheprovider book/chapters
+
+lint: install
+	$(BIN)/ruff check suspension_lib tests benchmarks
+	$(BIN)/ruff format --check suspension_lib tests benchmarks
+
+clean:
+	rm -rf _build runs

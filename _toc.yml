@@ -1,0 +1,7 @@
+# Table of contents. A chapter appears here once its notebook exists in notebooks/.
+format: jb-book
+root: book/intro
+chapters:
+  - file: book/scorecard
+  - file: book/chapters/ch2_models
+  - file: book/api

@@ -1,0 +1,112 @@
+"""Checks of the transcribed thesis tables against each other and against the thesis text."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from suspension_lib import thesis
+
+ROWS = {"3.1": 7, "3.2": 5, "6.1": 5, "6.2": 3, "6.3": 4, "7.1": 48, "7.2": 48, "7.3": 2, "7.4": 5}
+METHODS = ["SLEM", "HLEM", "DHLEM", "SLFM", "HLFM", "DHLFM"]
+CASES = ["coulomb", "quadratic", "coulomb_quadratic", "all"]
+
+
+@pytest.mark.parametrize("table_id", thesis.TABLES)
+def test_table_loads_with_expected_rows(table_id):
+    df = thesis.load_table(table_id)
+    assert len(df) == ROWS[table_id]
+    assert not df.empty and df.columns.is_unique
+
+
+def test_unknown_id_lists_valid_ids():
+    with pytest.raises(KeyError, match="3.1.*7.4"):
+        thesis.load_table("9.9")
+    with pytest.raises(KeyError):
+        thesis.corrections("2.1")
+
+
+def test_data_dir_env_override(tmp_path, monkeypatch):
+    (tmp_path / "thesis").mkdir()
+    (tmp_path / "thesis" / "table_3_1.csv").write_text("amplitude_mm\n1.0\n")
+    monkeypatch.setenv("SUSPENSION_DATA_DIR", str(tmp_path))
+    assert thesis.load_table("3.1")["amplitude_mm"].tolist() == [1.0]
+
+
+def test_table_3_1_printed_errors_match_forces():
+    df = thesis.load_table("3.1")
+    recomputed = (df.delta_force_sim_N - df.delta_force_exp_N).abs() / df.delta_force_exp_N * 100
+    np.testing.assert_allclose(df.error_percent_printed, recomputed, atol=0.1)
+
+
+def test_table_6_3_abs_errors_and_means():
+    df = thesis.load_table("6.3")
+    np.testing.assert_allclose(df.abs_err_p, (df.tr_p_exp - df.tr_p_num).abs(), atol=0.0015)
+    np.testing.assert_allclose(df.abs_err_h, (df.tr_h_exp - df.tr_h_num).abs(), atol=0.0015)
+    assert df.abs_err_p.mean() == pytest.approx(0.102, abs=0.001)
+    assert df.abs_err_h.mean() == pytest.approx(0.062, abs=0.001)
+
+
+@pytest.mark.parametrize("other", ["6.2", "7.3", "7.4"])
+def test_existing_design_is_the_same_everywhere(other):
+    base = thesis.load_table("6.1").set_index("parameter")
+    df = thesis.load_table(other).set_index("parameter")
+    common = df.index.intersection(base.index)
+    assert len(common) >= 2
+    np.testing.assert_allclose(df.loc[common, "existing"], base.loc[common, "existing"], rtol=1e-12)
+    assert (df.loc[common, "unit"] == base.loc[common, "unit"]).all()
+
+
+@pytest.mark.parametrize("table_id", ["7.1", "7.2"])
+def test_linearization_tables_are_complete_grids(table_id):
+    df = thesis.load_table(table_id)
+    assert sorted(df.method.unique()) == sorted(METHODS)
+    assert sorted(df.case.unique()) == sorted(CASES)
+    assert not df.duplicated(["method", "case", "quantity"]).any()
+    missing = df[df.value.isna()]
+    expected = [("DHLFM", "coulomb_quadratic", "acceleration")] if table_id == "7.1" else []
+    assert list(missing[["method", "case", "quantity"]].itertuples(index=False, name=None)) == (
+        expected
+    )
+
+
+def test_table_7_2_dhlfm_lowest_in_every_column():
+    df = thesis.load_table("7.2")
+    for (case, quantity), group in df.groupby(["case", "quantity"]):
+        values = group.set_index("method").value
+        others = values.drop("DHLFM")
+        assert (values["DHLFM"] < others).all(), (case, quantity)
+
+
+def _matches(series: pd.Series, text: str) -> pd.Series:
+    if pd.api.types.is_numeric_dtype(series):
+        return pd.Series(np.isclose(series, float(text)), index=series.index)
+    return series.astype(str) == text
+
+
+def test_every_correction_refers_to_an_existing_cell():
+    fixes = thesis.corrections()
+    assert set(fixes.table) <= set(thesis.TABLES)
+    assert set(fixes.confidence) <= {"high", "medium", "uncertain"}
+    for fix in fixes.itertuples():
+        df = thesis.load_table(fix.table)
+        assert fix.column in df.columns, fix
+        mask = pd.Series(True, index=df.index)
+        for pair in fix.row_key.split(";"):
+            key, value = pair.split("=")
+            mask &= _matches(df[key], value)
+        assert mask.sum() >= 1, fix
+        cells = df.loc[mask, fix.column]
+        if fix.value_used == "":
+            assert cells.isna().all(), fix
+        else:
+            assert _matches(cells, fix.value_used).all(), fix
+
+
+def test_uncertain_corrections_give_an_alternative():
+    fixes = thesis.corrections()
+    uncertain = fixes[fixes.confidence == "uncertain"]
+    assert len(uncertain) >= 4
+    assert (uncertain.alternative != "").all()
+    assert len(thesis.corrections("7.4")) == (fixes.table == "7.4").sum()
