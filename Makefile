@@ -28,7 +28,7 @@ html: install
 test: install
 	$(BIN)/suspension book --no-execute --quiet
 	$(BIN)/python -m pytest -q tests
-	$(BIN)/python -m pytest -q --nbval-lax -p no:cacheprovider book/chapters
+	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results $(BIN)/python -m pytest -q --nbval-lax -p no:cacheprovider book/chapters
 
 lint: install
 	$(BIN)/ruff check suspension_lib tests benchmarks

@@ -66,7 +66,10 @@ def cmd_params_show(args: argparse.Namespace) -> int:
         )
     for key, alts in pset.alternatives.items():
         for alt in alts:
-            print(f"  alternative {key}={alt.value:.6g} ({alt.label}, {alt.provenance.kind}): {alt.provenance.source}")
+            print(
+                f"  alternative {key}={alt.value:.6g} ({alt.label}, {alt.provenance.kind}): "
+                f"{alt.provenance.source}"
+            )
     return 0
 
 
@@ -118,17 +121,23 @@ def build_parser() -> argparse.ArgumentParser:
     p_show = psub.add_parser("show", help="values, units and provenance of a set")
     p_show.add_argument("name", help="bundled set name or YAML file")
     p_show.add_argument("--json", action="store_true", help="print JSON")
-    p_show.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a value (SI)")
+    p_show.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="override a value (SI)"
+    )
     p_show.set_defaults(func=cmd_params_show)
 
     p_run = sub.add_parser("run", help="rerun a chapter notebook with new parameters")
     p_run.add_argument("chapter", help="chapter key, e.g. ch2")
-    p_run.add_argument("-p", nargs=2, action="append", metavar=("KEY", "VALUE"), help="notebook parameter")
+    p_run.add_argument(
+        "-p", nargs=2, action="append", metavar=("KEY", "VALUE"), help="notebook parameter"
+    )
     p_run.add_argument("--out", help="output folder (default runs/<chapter>-<timestamp>/)")
     p_run.set_defaults(func=cmd_run)
 
     p_book = sub.add_parser("book", help="execute the chapters and build the HTML book")
-    p_book.add_argument("--no-execute", action="store_true", help="build from the committed notebooks")
+    p_book.add_argument(
+        "--no-execute", action="store_true", help="build from the committed notebooks"
+    )
     p_book.add_argument("--quiet", action="store_true")
     p_book.set_defaults(func=cmd_book)
 

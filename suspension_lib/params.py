@@ -248,6 +248,33 @@ def evaluate_listing_expression(expression: str | float, names: Mapping[str, flo
     return ev(tree)
 
 
+def evaluate_constants(constants: Mapping[str, str]) -> dict[str, float]:
+    """Evaluate a listing's named constants, in any order (each may use the others).
+
+    Raises
+    ------
+    ParameterError
+        On an undefined name, a cycle or a malformed expression.
+    """
+    names: dict[str, float] = {}
+    pending = dict(constants)
+    while pending:
+        progress = False
+        for cname, expr in list(pending.items()):
+            try:
+                names[cname] = evaluate_listing_expression(expr, names)
+            except ParameterError as exc:
+                if "unknown name" not in str(exc):
+                    raise
+                continue
+            del pending[cname]
+            progress = True
+        if not progress:
+            cname, expr = next(iter(pending.items()))
+            evaluate_listing_expression(expr, names)  # raises with the missing name
+    return names
+
+
 # --- parameter sets ---------------------------------------------------------------------
 
 
@@ -322,15 +349,11 @@ class ParameterSet:
     @classmethod
     def from_document(cls, document: Any, source_path: str | None = None) -> ParameterSet:
         """Build a set from the parsed YAML document (see the module docstring)."""
-        if not isinstance(document, Mapping) or not isinstance(
-            document.get("parameters"), Mapping
-        ):
+        if not isinstance(document, Mapping) or not isinstance(document.get("parameters"), Mapping):
             raise ParameterError("parameters: a parameter file needs a 'parameters' mapping")
         listing = document.get("listing") or {}
         constants = {str(k): str(v) for k, v in (listing.get("constants") or {}).items()}
-        names: dict[str, float] = {}
-        for cname, expr in constants.items():
-            names[cname] = evaluate_listing_expression(expr, names)
+        names = evaluate_constants(constants)
 
         values: dict[str, Any] = {}
         provenance: dict[str, Provenance] = {}
@@ -372,12 +395,16 @@ class ParameterSet:
         )
 
     # -- derived sets --------------------------------------------------------------------
-    def with_values(self, changes: Mapping[str, float], reason: str = "user override") -> ParameterSet:
+    def with_values(
+        self, changes: Mapping[str, float], reason: str = "user override"
+    ) -> ParameterSet:
         """Return a copy with some values replaced (provenance ``user``), validated."""
         system = self.system.replace(**dict(changes))
         prov = dict(self.provenance)
         for key in changes:
-            prov[key] = Provenance("user", reason, note=f"the set's value was {getattr(self.system, key):g}")
+            prov[key] = Provenance(
+                "user", reason, note=f"the set's value was {getattr(self.system, key):g}"
+            )
         return replace(self, system=system, provenance=prov, name=f"{self.name}+user")
 
     def with_alternative(self, key: str, label: str) -> ParameterSet:
@@ -405,9 +432,7 @@ class ParameterSet:
         us_unit : str
             Unit of the result in the listing (a key of :data:`suspension_lib.units.US_TO_SI`).
         """
-        names: dict[str, float] = {}
-        for cname, expr in self.listing_constants.items():
-            names[cname] = evaluate_listing_expression(expr, names)
+        names = evaluate_constants(self.listing_constants)
         return units.to_si(evaluate_listing_expression(expression, names), us_unit)
 
     # -- views ---------------------------------------------------------------------------
@@ -446,7 +471,10 @@ class ParameterSet:
                 for r in self.rows()
             },
             "alternatives": {
-                k: [{"label": a.label, "value": a.value, "provenance": asdict(a.provenance)} for a in v]
+                k: [
+                    {"label": a.label, "value": a.value, "provenance": asdict(a.provenance)}
+                    for a in v
+                ]
                 for k, v in self.alternatives.items()
             },
         }
@@ -455,7 +483,9 @@ class ParameterSet:
 def _provenance(key: str, entry: Mapping[str, Any]) -> Provenance:
     kind = entry.get("provenance")
     if kind not in PROVENANCE_KINDS:
-        raise ParameterError(f"{key}: provenance must be one of {', '.join(PROVENANCE_KINDS)} (got {kind!r})")
+        raise ParameterError(
+            f"{key}: provenance must be one of {', '.join(PROVENANCE_KINDS)} (got {kind!r})"
+        )
     us = entry.get("us") or {}
     if kind == "listing" and not us:
         raise ParameterError(f"{key}: a listing value needs its original expression under 'us'")
@@ -468,12 +498,16 @@ def _provenance(key: str, entry: Mapping[str, Any]) -> Provenance:
     )
 
 
-def _check_listing_value(key: str, value: float, prov: Provenance, names: Mapping[str, float]) -> None:
+def _check_listing_value(
+    key: str, value: float, prov: Provenance, names: Mapping[str, float]
+) -> None:
     """The stored SI value must equal the converted listing expression."""
     if prov.us_expression is None:
         return
     try:
-        expected = units.to_si(evaluate_listing_expression(prov.us_expression, names), prov.us_unit or "")
+        expected = units.to_si(
+            evaluate_listing_expression(prov.us_expression, names), prov.us_unit or ""
+        )
     except KeyError as exc:
         raise ParameterError(f"{key}: {exc.args[0]}") from None
     if not math.isclose(value, expected, rel_tol=LISTING_CHECK_RTOL, abs_tol=1e-300):
@@ -528,7 +562,9 @@ def parse_assignments(items: list[str] | tuple[str, ...]) -> dict[str, float]:
         if not sep or not key:
             raise ParameterError(f"{item}: --set needs KEY=VALUE")
         if key not in SYSTEM_KEYS:
-            raise ParameterError(f"{key}: unknown parameter key; valid keys: {', '.join(SYSTEM_KEYS)}")
+            raise ParameterError(
+                f"{key}: unknown parameter key; valid keys: {', '.join(SYSTEM_KEYS)}"
+            )
         out[key] = parse_number(key, text.strip())
     return out
 
@@ -547,5 +583,3 @@ __all__ = [
     "parse_assignments",
     "params_dir",
 ]
-
-

@@ -52,7 +52,9 @@ def figure(ncols: int = 1, nrows: int = 1, **kwargs: Any) -> tuple[plt.Figure, A
     """A new figure in the book style; returns ``(fig, axes)`` like :func:`plt.subplots`."""
     apply_style()
     width, height = STYLE["figure.figsize"]
-    kwargs.setdefault("figsize", (width * (1 + 0.55 * (ncols - 1)), height * (1 + 0.8 * (nrows - 1))))
+    kwargs.setdefault(
+        "figsize", (width * (1 + 0.55 * (ncols - 1)), height * (1 + 0.8 * (nrows - 1)))
+    )
     kwargs.setdefault("layout", "constrained")
     return plt.subplots(nrows, ncols, **kwargs)
 
@@ -66,7 +68,9 @@ def label(ax: Any, xlabel: str, ylabel: str, title: str | None = None) -> Any:
     return ax
 
 
-def thesis_points(ax: Any, x: Sequence[float], y: Sequence[float], label: str = "thesis", **kw: Any) -> Any:
+def thesis_points(
+    ax: Any, x: Sequence[float], y: Sequence[float], label: str = "thesis", **kw: Any
+) -> Any:
     """Draw published thesis values as open black markers beside our curves."""
     style = {**THESIS_STYLE, "label": label, **kw}
     return ax.plot(x, y, **style)

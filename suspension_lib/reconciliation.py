@@ -16,8 +16,8 @@ import pandas as pd
 import yaml
 
 from . import params, thesis, units
-from .scorecard import Claim
 from .paths import data_dir
+from .scorecard import Claim
 
 
 @cache

@@ -219,7 +219,10 @@ def render_markdown(results: str | Path | None = None) -> str:
         "were used to calibrate a model and are not independent checks.",
         "",
     ]
-    summary = ["| Chapter | Reproduced | Deviates | Not reproducible | Status |", "|---|---|---|---|---|"]
+    summary = [
+        "| Chapter | Reproduced | Deviates | Not reproducible | Status |",
+        "|---|---|---|---|---|",
+    ]
     sections: list[str] = []
     for chapter in chapters_mod.CHAPTERS:
         path = folder / f"{chapter.key}.json"
@@ -228,9 +231,12 @@ def render_markdown(results: str | Path | None = None) -> str:
             summary.append(f"| {title} | — | — | — | {PENDING} |")
             continue
         document, claims = read_results(path)
-        counts = {v: sum(c.verdict == v for c in claims) for v in (REPRODUCED, DEVIATES, NOT_REPRODUCIBLE)}
+        counts = {
+            v: sum(c.verdict == v for c in claims) for v in (REPRODUCED, DEVIATES, NOT_REPRODUCIBLE)
+        }
         summary.append(
-            f"| {title} | {counts[REPRODUCED]} | {counts[DEVIATES]} | {counts[NOT_REPRODUCIBLE]} | built |"
+            f"| {title} | {counts[REPRODUCED]} | {counts[DEVIATES]} "
+            f"| {counts[NOT_REPRODUCIBLE]} | built |"
         )
         sections += ["", f"## {title}", ""]
         sets = document.get("parameter_sets")
