@@ -145,8 +145,131 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _grid(text: str, name: str) -> list[float]:
+    """Parse ``LO:HI:N`` into N evenly spaced values (``N = 1`` gives ``[LO]``)."""
+    parts = text.split(":")
+    try:
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except (ValueError, IndexError):
+        _fail(f"{name}: must be LO:HI:N (got {text!r})")
+    if len(parts) != 3 or n < 1 or not (lo == lo and hi == hi):
+        _fail(f"{name}: must be LO:HI:N with N >= 1 (got {text!r})")
+    if n == 1:
+        return [lo]
+    return [lo + (hi - lo) * i / (n - 1) for i in range(n)]
+
+
+def _positive(value: float, name: str) -> float:
+    if not value > 0 or value != value or value == float("inf"):
+        _fail(f"{name}: must be a finite number > 0 (got {value})")
+    return value
+
+
+def cmd_simulate_steady(args: argparse.Namespace) -> int:
+    pset = _load_set(args.name, args.set)
+    amplitude_m = _positive(args.amplitude_mm, "--amplitude-mm") / 1000.0
+    frequency_hz = _positive(args.frequency_hz, "--frequency-hz")
+    from .frequency import steady_state
+
+    res = steady_state(pset.system, amplitude_m, frequency_hz, stick=args.stick)
+    out = {
+        "transmissibility": float(res.transmissibility),
+        "relative_amplitude_m": float(res.relative_amplitude_m),
+        "stuck": bool(res.stuck),
+        "converged": bool(res.converged),
+        "periods": int(res.periods),
+    }
+    _emit(out, args.json)
+    return 0
+
+
+def cmd_simulate_step(args: argparse.Namespace) -> int:
+    pset = _load_set(args.name, args.set)
+    velocity = _positive(args.velocity_m_s, "--velocity-m-s")
+    from .transient import velocity_step
+
+    res = velocity_step(pset.system, velocity)
+    out = {
+        "peak_force_N": float(res.peak_force_N),
+        "max_travel_m": float(res.max_travel_m),
+        "it_percent": float(res.it_percent),
+        "it_limit_percent": float(res.it_limit_percent),
+    }
+    _emit(out, args.json)
+    return 0
+
+
+def cmd_simulate_surface(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .frequency import surface
+
+    pset = _load_set(args.name, args.set)
+    amps_mm = [
+        _positive(a, "--amplitudes-mm") for a in _grid(args.amplitudes_mm, "--amplitudes-mm")
+    ]
+    freqs = [
+        _positive(f, "--frequencies-hz") for f in _grid(args.frequencies_hz, "--frequencies-hz")
+    ]
+    res = surface(pset.system, np.array(amps_mm) / 1000.0, np.array(freqs), stick=args.stick)
+    out = {
+        "amplitudes_mm": amps_mm,
+        "frequencies_hz": freqs,
+        "transmissibility": np.asarray(res.transmissibility).round(6).tolist(),
+        "seconds": float(res.seconds),
+    }
+    _emit(out, args.json)
+    return 0
+
+
+def _emit(out: dict[str, Any], as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(out))
+        return
+    for key, value in out.items():
+        if isinstance(value, list):
+            value = json.dumps(value)
+        elif isinstance(value, float):
+            value = f"{value:.6g}"
+        print(f"{key}: {value}")
+
+
 def _register_more(sub: Any) -> None:
-    """Hook for chapter commands (simulate, damper, optimize, ...) added by later modules."""
+    """Chapter commands: ``simulate`` (chapters 4-5) and ``damper`` (chapter 3)."""
+    p_sim = sub.add_parser("simulate", help="system responses (chapters 4 and 5)")
+    ssub = p_sim.add_subparsers(dest="simulate_command", required=True, parser_class=_Parser)
+
+    def common(p: argparse.ArgumentParser) -> None:
+        p.add_argument("name", help="bundled set name or YAML file")
+        p.add_argument(
+            "--set", action="append", default=[], metavar="KEY=VALUE", help="override (SI)"
+        )
+        p.add_argument("--json", action="store_true", help="print JSON")
+
+    p_ss = ssub.add_parser("steady-state", help="steady-state harmonic response")
+    common(p_ss)
+    p_ss.add_argument("--amplitude-mm", type=float, required=True, help="base amplitude Y [mm]")
+    p_ss.add_argument("--frequency-hz", type=float, required=True, help="frequency f [Hz]")
+    p_ss.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
+    p_ss.set_defaults(func=cmd_simulate_steady)
+
+    p_st = ssub.add_parser("step", help="velocity step, first compression stroke")
+    common(p_st)
+    p_st.add_argument("--velocity-m-s", type=float, required=True, help="initial velocity [m/s]")
+    p_st.set_defaults(func=cmd_simulate_step)
+
+    p_su = ssub.add_parser("surface", help="transmissibility over amplitude × frequency")
+    common(p_su)
+    p_su.add_argument("--amplitudes-mm", required=True, metavar="LO:HI:N")
+    p_su.add_argument("--frequencies-hz", required=True, metavar="LO:HI:N")
+    p_su.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
+    p_su.set_defaults(func=cmd_simulate_surface)
+
+    try:
+        from .dampers import commands as damper_commands
+    except ImportError:  # chapter 3 not built yet
+        return
+    damper_commands.add_parser(sub)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
