@@ -4,12 +4,13 @@ title: "Off-road motorcycle suspensions: van Vliet (1983), reproduced"
 author: suspension_lib contributors
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [".venv/*", "_build/*", "runs/*", "notebooks/*", "tests/*", "benchmarks/*", "data/*", "suspension_lib/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "*.egg-info/*", "**.ipynb_checkpoints", "README.md"]
+exclude_patterns: [".venv/*", "_build/*", "runs/*", "notebooks/*", "tests/*", "benchmarks/*", "data/*", "suspension_lib/*", ".pytest_cache/*", ".hypothesis/*", ".ruff_cache/*", "*.egg-info/*", "**.ipynb_checkpoints", "README.md", "book/_ext/*"]
 
 execute:
   execute_notebooks: "off"
 
 html:
+  favicon: book/_static/favicon.png
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
@@ -31,6 +32,9 @@ parse:
     - deflist
 
 sphinx:
+  local_extensions:
+    # Sphinx 7.4 emits some inline scripts twice (console SyntaxError); see the module.
+    sphinx_js_dedupe: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
@@ -48,3 +52,7 @@ sphinx:
     nb_merge_streams: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
     html_show_sourcelink: false
+    html_context:
+      # pydata-sphinx-theme: without it a first visit (empty localStorage) logs the console
+      # error "Got invalid theme mode: . Resetting to auto."
+      default_mode: auto

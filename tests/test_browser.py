@@ -1,0 +1,295 @@
+"""End-to-end test of the built book (_build/html) in headless Chromium.
+
+The book is served from 127.0.0.1 with Python's http.server and opened through selenium with
+Debian's chromium and chromedriver (installed by .ci/install_chromium.sh). Every chapter page
+must show its notebook figures, typeset its math with the bundled MathJax, log no console error
+and load nothing from another origin (the book must work offline).
+
+Without a built book or without the browser the module is skipped, except under CI (the
+environment variable CI set), where it fails: CI must really run it.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import os
+import re
+import shutil
+import threading
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+import yaml
+
+pytestmark = pytest.mark.browser
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML = ROOT / "_build" / "html"
+TOC = ROOT / "_toc.yml"
+CHROMIUM = "/usr/bin/chromium"
+CHROMEDRIVER = "/usr/bin/chromedriver"
+CHROME_ARGS = (
+    "--headless=new",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-dev-shm-usage",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--window-size=1280,1024",
+)
+PAGE_LOAD_TIMEOUT = 20  # seconds, per page
+MATHJAX_TIMEOUT = 20
+
+
+def _toc_files(node: object) -> list[str]:
+    """Every `file:` entry of a jb-book _toc.yml, in order, at any depth."""
+    found: list[str] = []
+    if isinstance(node, dict):
+        if isinstance(node.get("file"), str):
+            found.append(node["file"])
+        for value in node.values():
+            found.extend(_toc_files(value))
+    elif isinstance(node, list):
+        for item in node:
+            found.extend(_toc_files(item))
+    return found
+
+
+def chapter_pages() -> list[str]:
+    """The toc's pages under book/chapters, as paths without suffix (book/chapters/ch2_models)."""
+    toc = yaml.safe_load(TOC.read_text(encoding="utf-8")) or {}
+    pages = []
+    for entry in _toc_files(toc):
+        stem = re.sub(r"\.(md|ipynb)$", "", entry.strip().lstrip("./"))
+        if stem.startswith("book/chapters/") and stem not in pages:
+            pages.append(stem)
+    return pages
+
+
+def _missing_requirements() -> list[str]:
+    missing = []
+    if not (HTML / "index.html").is_file():
+        missing.append(f"{HTML / 'index.html'} does not exist (run `suspension book --no-execute`)")
+    for exe in (CHROMIUM, CHROMEDRIVER):
+        if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
+            missing.append(f"{exe} is missing (run `bash .ci/install_chromium.sh`)")
+    return missing
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _requirements() -> None:
+    missing = _missing_requirements()
+    if not missing:
+        return
+    reason = "browser test not run: " + "; ".join(missing)
+    if os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no"):
+        pytest.fail(reason + " [CI is set: this test must run]", pytrace=False)
+    pytest.skip(reason)
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format: str, *args: object) -> None:
+        pass
+
+
+@pytest.fixture(scope="module")
+def server(_requirements: None) -> str:
+    """Serve _build/html on 127.0.0.1 on a free port; yields the base URL."""
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    httpd.daemon_threads = True
+    thread = threading.Thread(target=httpd.serve_forever, name="book-http", daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+        thread.join(timeout=5)
+
+
+@pytest.fixture(scope="module")
+def driver(_requirements: None, tmp_path_factory: pytest.TempPathFactory):
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for arg in CHROME_ARGS:
+        options.add_argument(arg)
+    profile = tmp_path_factory.mktemp("chromium-profile")
+    options.add_argument(f"--user-data-dir={profile}")
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    # An explicit driver path: selenium-manager must not try to download one.
+    service = Service(executable_path=CHROMEDRIVER)
+    drv = webdriver.Chrome(service=service, options=options)
+    drv.set_page_load_timeout(PAGE_LOAD_TIMEOUT)
+    drv.set_script_timeout(MATHJAX_TIMEOUT)
+    try:
+        yield drv
+    finally:
+        drv.quit()
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+def _open(driver, url: str) -> None:
+    """Load url with an empty console log buffer, so that later entries belong to this page."""
+    driver.get_log("browser")  # drain
+    driver.get(url)
+
+
+def _severe(driver) -> list[str]:
+    return [e["message"] for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
+
+
+def _wait_for_mathjax(driver) -> None:
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    WebDriverWait(driver, MATHJAX_TIMEOUT, poll_frequency=0.1).until(
+        lambda d: d.execute_script(
+            "return window.MathJax && MathJax.startup && MathJax.startup.promise ? 'ok' : null"
+        ),
+        message="MathJax did not start (window.MathJax.startup.promise never appeared)",
+    )
+    result = driver.execute_async_script(
+        """
+        const done = arguments[arguments.length - 1];
+        MathJax.startup.promise.then(() => done('ok'), (err) => done('error: ' + err));
+        """
+    )
+    assert result == "ok", f"MathJax typesetting failed: {result}"
+
+
+def _foreign(base: str, urls: list[str]) -> list[str]:
+    """The urls (as resolved by the browser) that are not on the origin base."""
+    origin = urlsplit(base)
+    out = []
+    for url in urls:
+        parts = urlsplit(url)
+        if parts.scheme in ("data", "blob", "about"):
+            continue
+        if (parts.scheme, parts.netloc) != (origin.scheme, origin.netloc):
+            out.append(url)
+    return out
+
+
+_LOADED_URLS_JS = """
+const linkRels = ['stylesheet', 'preload', 'modulepreload', 'prefetch', 'preconnect',
+                  'dns-prefetch', 'icon', 'font'];
+const scripts = Array.from(document.querySelectorAll('script[src]'), (s) => s.src);
+const links = Array.from(document.querySelectorAll('link[href]'))
+  .filter((l) => l.relList.length === 0 || linkRels.some((r) => l.relList.contains(r))
+                 || l.getAttribute('as') === 'font')
+  .map((l) => l.href);
+const fetched = performance.getEntriesByType('resource').map((e) => e.name);
+return {scripts: scripts, links: links, fetched: fetched};
+"""
+
+
+@pytest.mark.parametrize("page", chapter_pages())
+def test_chapter_page(driver, server: str, page: str) -> None:
+    url = f"{server}/{page}.html"
+    _open(driver, url)
+    assert "404" not in driver.title, f"{url} was not built: {driver.title}"
+    _wait_for_mathjax(driver)
+
+    images = driver.execute_script(
+        """
+        return Array.from(document.querySelectorAll('.cell_output img'), (img) => ({
+          src: img.currentSrc || img.src, complete: img.complete, width: img.naturalWidth}));
+        """
+    )
+    assert images, f"{url}: no <img> in the notebook outputs (.cell_output img)"
+    loaded = [i for i in images if i["complete"] and i["width"] > 0]
+    assert loaded, f"{url}: no notebook output image loaded: {images}"
+    broken = [i["src"] for i in images if not (i["complete"] and i["width"] > 0)]
+    assert not broken, f"{url}: output images that did not load: {broken}"
+
+    n_math = driver.execute_script("return document.querySelectorAll('mjx-container').length")
+    assert n_math > 0, f"{url}: no typeset math (no mjx-container element)"
+
+    resources = driver.execute_script(_LOADED_URLS_JS)
+    external = {kind: _foreign(server, urls) for kind, urls in resources.items()}
+    external = {kind: urls for kind, urls in external.items() if urls}
+    assert not external, f"{url}: loads resources from outside the book (offline?): {external}"
+
+    severe = _severe(driver)
+    assert not severe, f"{url}: console errors: {severe}"
+
+
+def _table_rows(table) -> tuple[list[str], list[list[str]]]:
+    """(header cells, body rows as lists of cell texts) of a rendered table."""
+    from selenium.webdriver.common.by import By
+
+    header = [c.text.strip() for c in table.find_elements(By.CSS_SELECTOR, "thead th")]
+    rows = [
+        [c.text.strip() for c in row.find_elements(By.CSS_SELECTOR, "th, td")]
+        for row in table.find_elements(By.CSS_SELECTOR, "tbody tr")
+    ]
+    return header, rows
+
+
+def test_scorecard_page(driver, server: str) -> None:
+    from selenium.webdriver.common.by import By
+
+    url = f"{server}/book/scorecard.html"
+    _open(driver, url)
+    tables = driver.find_elements(By.TAG_NAME, "table")
+    assert tables, f"{url}: no table"
+
+    # The summary table: a "Reproduced" column, and a count (not "—") in the ch2 row.
+    counts = []
+    for table in tables:
+        header, rows = _table_rows(table)
+        if "Reproduced" in header and "Chapter" in header:
+            col = header.index("Reproduced")
+            counts += [r[col] for r in rows if r and r[0].startswith("ch2") and len(r) > col]
+    assert counts, f"{url}: no summary table (Chapter, Reproduced columns) with a ch2 row"
+    assert counts[0].isdigit() and int(counts[0]) > 0, (
+        f"{url}: the ch2 row has Reproduced = {counts[0]!r}, expected a count > 0"
+    )
+
+    # The ch2 section's claim table: at least one claim with the verdict "reproduced".
+    sections = driver.find_elements(
+        By.XPATH, "//section[h2[starts-with(normalize-space(.), 'ch2')]]"
+    )
+    assert sections, f"{url}: no section headed 'ch2: ...'"
+    verdicts = []
+    for table in sections[0].find_elements(By.TAG_NAME, "table"):
+        header, rows = _table_rows(table)
+        if "Verdict" in header:
+            col = header.index("Verdict")
+            verdicts += [r[col] for r in rows if len(r) > col]
+    assert "reproduced" in verdicts, f"{url}: no ch2 claim reproduced; verdicts: {verdicts}"
+
+    severe = _severe(driver)
+    assert not severe, f"{url}: console errors: {severe}"
+
+
+def test_index_and_api_pages(driver, server: str) -> None:
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    _open(driver, f"{server}/index.html")
+    WebDriverWait(driver, PAGE_LOAD_TIMEOUT, poll_frequency=0.1).until(
+        lambda d: (
+            d.current_url.endswith("/book/intro.html")
+            and d.execute_script("return document.readyState") == "complete"
+        ),
+        message="index.html did not redirect to book/intro.html",
+    )
+    assert driver.find_elements(By.TAG_NAME, "h1"), "book/intro.html has no heading"
+    severe = _severe(driver)
+    assert not severe, f"index.html -> {driver.current_url}: console errors: {severe}"
+
+    url = f"{server}/book/api.html"
+    _open(driver, url)
+    body = driver.find_element(By.TAG_NAME, "body").text
+    assert "suspension_lib.params" in body, f"{url}: does not document suspension_lib.params"
+    severe = _severe(driver)
+    assert not severe, f"{url}: console errors: {severe}"
