@@ -22,12 +22,16 @@ class Chapter:
         Title shown on the scorecard.
     thesis_chapter : int
         Number of the thesis chapter reproduced.
+    data : tuple of str
+        Files or folders under ``data/`` whose content the chapter's results depend on
+        (part of the staleness check of the published notebook).
     """
 
     key: str
     stem: str
     title: str
     thesis_chapter: int
+    data: tuple[str, ...] = ("params", "thesis")
 
     @property
     def source(self) -> Path:
@@ -41,12 +45,18 @@ class Chapter:
 
 
 CHAPTERS: tuple[Chapter, ...] = (
-    Chapter("ch2", "ch2_models", "Models and parameters", 2),
-    Chapter("ch3", "ch3_dampers", "Damper models", 3),
-    Chapter("ch4", "ch4_system", "System model and validation", 4),
-    Chapter("ch5", "ch5_indices", "Performance indices", 5),
-    Chapter("ch6", "ch6_optimization", "Optimization", 6),
-    Chapter("ch7", "ch7_stochastic", "Stochastic linearization", 7),
+    Chapter(
+        "ch2", "ch2_models", "Models and parameters", 2, ("params", "thesis", "reconciliation.yaml")
+    ),
+    Chapter("ch3", "ch3_dampers", "Damper models", 3, ("dampers", "thesis")),
+    Chapter(
+        "ch4", "ch4_system", "System model and validation", 4, ("params", "procedures", "thesis")
+    ),
+    Chapter("ch5", "ch5_indices", "Performance indices", 5, ("params", "procedures", "thesis")),
+    Chapter("ch6", "ch6_optimization", "Optimization", 6, ("params", "procedures", "thesis")),
+    Chapter(
+        "ch7", "ch7_stochastic", "Stochastic linearization", 7, ("params", "spectra", "thesis")
+    ),
 )
 """Every chapter of the book, built or pending, in reading order."""
 

@@ -35,15 +35,19 @@ class PipelineError(RuntimeError):
 def source_digest(chapter: Chapter) -> str:
     """SHA-256 of what a chapter's published outputs depend on besides the library.
 
-    The chapter's source notebook cells (sources only) and the data files (parameter
-    sets, thesis tables, procedures, spectra).
+    The chapter's source notebook cells (sources only) and the data files it declares
+    (:attr:`Chapter.data`: parameter sets, thesis tables, procedures, spectra, ...).
     """
     h = hashlib.sha256()
     nb = json.loads(chapter.source.read_text(encoding="utf-8"))
     for cell in nb["cells"]:
         h.update(cell["cell_type"].encode())
         h.update("".join(cell["source"]).encode())
-    for path in sorted(p for p in data_dir().rglob("*") if p.is_file()):
+    files = []
+    for entry in chapter.data:
+        root = data_dir() / entry
+        files += [root] if root.is_file() else [p for p in root.rglob("*") if p.is_file()]
+    for path in sorted(files):
         h.update(str(path.relative_to(data_dir())).encode())
         h.update(path.read_bytes())
     return h.hexdigest()
