@@ -111,8 +111,11 @@ def verdict(claim: Claim) -> str:
         return NOT_REPRODUCIBLE
     if isinstance(claim.thesis, bool) or isinstance(claim.reproduced, bool):
         return REPRODUCED if bool(claim.thesis) == bool(claim.reproduced) else DEVIATES
-    tol = claim.abs_tol + claim.rel_tol * abs(float(claim.thesis))
-    return REPRODUCED if abs(float(claim.reproduced) - float(claim.thesis)) <= tol else DEVIATES
+    thesis, ours = float(claim.thesis), float(claim.reproduced)
+    tol = claim.abs_tol + claim.rel_tol * abs(thesis)
+    # A value exactly on the tolerance edge (3.0 against 2.8 ± 0.2) must not fail by rounding.
+    tol += 1e-12 * max(abs(thesis), abs(ours), tol)
+    return REPRODUCED if abs(ours - thesis) <= tol else DEVIATES
 
 
 def results_dir() -> Path:

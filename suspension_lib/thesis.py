@@ -73,3 +73,28 @@ def corrections(table_id: str | None = None) -> pd.DataFrame:
         return df
     _check_id(table_id)
     return df[df["table"] == table_id].reset_index(drop=True)
+
+
+def claim_value(claim_id: str) -> float:
+    """A number the thesis states in its text (``data/thesis/claims.csv``).
+
+    Parameters
+    ----------
+    claim_id : str
+        Row id, e.g. ``"hydraulic_stop_velocity"``.
+
+    Raises
+    ------
+    KeyError
+        If the id is unknown; the message lists the known ids.
+    """
+    df = pd.read_csv(_thesis_dir() / "claims.csv")
+    rows = df[df["id"] == claim_id]
+    if rows.empty:
+        raise KeyError(f"unknown thesis claim {claim_id!r}; known: {', '.join(df['id'])}")
+    return float(rows["value"].iloc[0])
+
+
+def claims() -> pd.DataFrame:
+    """The numbers the thesis states in its text, with their section and quotation."""
+    return pd.read_csv(_thesis_dir() / "claims.csv")

@@ -82,6 +82,8 @@ def test_scorecard_shows_pending_chapters(tmp_path):
         (100.0, 106.0, 0.0, 0.05, scorecard.DEVIATES),
         (100.0, 106.0, 1.0, 0.05, scorecard.REPRODUCED),
         (-2.0, -2.3, 0.2, 0.0, scorecard.DEVIATES),
+        (2.8, 3.0, 0.2, 0.0, scorecard.REPRODUCED),  # on the edge, despite rounding
+        (2.8, 3.0000001, 0.2, 0.0, scorecard.DEVIATES),
         (True, True, 0, 0, scorecard.REPRODUCED),
         (True, False, 0, 0, scorecard.DEVIATES),
         (None, 3.0, 0, 0, scorecard.NOT_REPRODUCIBLE),
