@@ -4,4 +4,5 @@ root: book/intro
 chapters:
   - file: book/scorecard
   - file: book/chapters/ch2_models
+  - file: book/chapters/ch3_dampers
   - file: book/api

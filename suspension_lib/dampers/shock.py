@@ -1,0 +1,386 @@
+"""Damper force of the Works Performance rear shock absorber (thesis §2.2.2, eqs. 2.19–2.37).
+
+Sign convention as in :mod:`.fork`: ``z`` from full extension, compression positive; a positive
+force resists compression; ``Δp = p_a − p_b`` is the pressure drop from the accumulator side
+``a`` (full piston area) to the rod side ``b``; it is positive in compression.
+
+Model
+-----
+* Flow through the piston (incompressible, eq. 2.21): ``Q = ż (A_p − A_r)``.
+* Orifice 1, always open (eqs. 2.6, 2.27): ``Q1 = C_d Â1* sgn(Δp) √(2|Δp|/ρ)``.
+* Orifice 2 behind a check valve, compression only (eq. 2.28).
+* Orifices 3 and 4, ball relief valves, compression only (eqs. 2.29–2.37): flow
+  ``Q_j = π d_j u_j C_d √(2Δp/ρ)`` with the lift ``0 ≤ u_j ≤ u_j,max = d_j/4`` (the lift at
+  which the curtain area ``π d_j u`` equals the orifice area ``π d_j²/4``). The three stages are
+  the seat (stage 1, ``u = 0``), the free valve (stage 2) and the stop (stage 3, ``u = u_max``).
+  In stage 2 the ball is a mass–spring–damper (eq. 2.31/2.35),
+  ``m_j ü_j + c_j u̇_j + k_j (u_j,i + u_j) = Δp A_vj``, where the spring preload ``k_j u_j,i``
+  is written out (the thesis leaves it implicit in its stage thresholds ``k_j u_j,i / Â_j*``).
+  The seat and the stop are inelastic: the ball stays there while the net force presses it on.
+* A laminar leakage past the piston band, ``Q_leak = G_leak Δp`` (assumed small; it makes the
+  flow balance smooth at ``Δp = 0``).
+* Flow balance (eq. 2.26) ``Q = Q1 + Q2 + Q3 + Q4 + Q_leak`` for ``Δp`` at every time step,
+  by bracketed root finding (:func:`scipy.optimize.brentq`): the sum is strictly increasing
+  in ``Δp``, also with the valve positions of the step, which are advanced by backward Euler
+  and so also increase with ``Δp``.
+* Gas accumulator (eqs. 2.23–2.25): ``F = Δp (A_p − A_r) + [MRT/(V0 − A_r z) − p_at] A_r``.
+  In extension only orifice 1 (and the leakage) carry the flow, which gives eq. 2.24.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq
+
+from ..params import ParameterError
+from . import DamperParams, spec
+
+__all__ = [
+    "ShockParams",
+    "ShockSimulation",
+    "gas_force",
+    "orifice_flows",
+    "pressure_drop",
+    "quasi_static_force",
+    "simulate",
+    "steady_valve_lift",
+]
+
+VALVES = (3, 4)
+
+
+@dataclass(frozen=True)
+class ShockParams(DamperParams):
+    """Geometry, valves and gas of the rear shock absorber, SI units (thesis §2.2.2).
+
+    Build it with :meth:`load` (bundled ``works_shock``), :meth:`from_yaml` or
+    :meth:`from_mapping`. A valve mass of 0 makes that valve quasi-static.
+    """
+
+    DEFAULT_SET = "works_shock"
+
+    piston_diameter_m: float = field(metadata=spec("m", "Piston (bore) diameter, A_p (2.19)."))
+    rod_diameter_m: float = field(metadata=spec("m", "Piston-rod diameter, A_r (2.19)."))
+    orifice_1_area_m2: float = field(metadata=spec("m²", "Always-open orifice Â1* (2.22, 2.27)."))
+    orifice_2_area_m2: float = field(
+        metadata=spec("m²", "Check-valve orifice Â2*, compression only (2.28).", strict=False)
+    )
+    discharge_coefficient: float = field(metadata=spec("1", "Orifice discharge coefficient C_d."))
+    density_kg_per_m3: float = field(metadata=spec("kg/m³", "Oil density ρ."))
+    leakage_conductance_m3_per_Pa_s: float = field(
+        metadata=spec("m³/(Pa·s)", "Laminar leakage past the piston band, Q = G Δp.", strict=False)
+    )
+    valve3_orifice_diameter_m: float = field(
+        metadata=spec("m", "Orifice diameter d3 of relief valve 3 (Â3* = π d3²/4, u_max = d3/4).")
+    )
+    valve3_ball_area_m2: float = field(
+        metadata=spec("m²", "Area A_v3 the pressure acts on (2.31).")
+    )
+    valve3_spring_rate_N_per_m: float = field(metadata=spec("N/m", "Spring rate k3 (2.31)."))
+    valve3_preload_m: float = field(
+        metadata=spec("m", "Spring preload u3,i (stage thresholds, §2.2.2).", strict=False)
+    )
+    valve3_mass_kg: float = field(
+        metadata=spec("kg", "Moving mass m3 of valve 3; 0 = quasi-static (2.31).", strict=False)
+    )
+    valve3_damping_N_s_per_m: float = field(
+        metadata=spec("N·s/m", "Damping c3 of valve 3 (2.31).", strict=False)
+    )
+    valve4_orifice_diameter_m: float = field(metadata=spec("m", "Orifice diameter d4 of valve 4."))
+    valve4_ball_area_m2: float = field(metadata=spec("m²", "Area A_v4 (2.35)."))
+    valve4_spring_rate_N_per_m: float = field(metadata=spec("N/m", "Spring rate k4 (2.35)."))
+    valve4_preload_m: float = field(metadata=spec("m", "Spring preload u4,i.", strict=False))
+    valve4_mass_kg: float = field(
+        metadata=spec("kg", "Moving mass m4; 0 = quasi-static.", strict=False)
+    )
+    valve4_damping_N_s_per_m: float = field(
+        metadata=spec("N·s/m", "Damping c4 of valve 4 (2.35).", strict=False)
+    )
+    gas_constant_J: float = field(
+        metadata=spec("J", "Isothermal gas constant MRT = p̂V of the accumulator (2.24).")
+    )
+    gas_volume_m3: float = field(metadata=spec("m³", "Gas volume V0 at full extension (2.23)."))
+    atmospheric_pressure_Pa: float = field(metadata=spec("Pa", "Atmospheric pressure p_at (2.24)."))
+    rig_mean_position_m: float = field(
+        metadata=spec("m", "Mean position of the rig's stroke, from full extension.", strict=False)
+    )
+
+    def _check(self) -> None:
+        if not self.rod_diameter_m < self.piston_diameter_m:
+            raise ParameterError("rod_diameter_m: must be smaller than piston_diameter_m")
+
+    # -- derived -------------------------------------------------------------------------
+    @property
+    def piston_area_m2(self) -> float:
+        """Piston area ``A_p``, m²."""
+        return math.pi / 4 * self.piston_diameter_m**2
+
+    @property
+    def rod_area_m2(self) -> float:
+        """Rod area ``A_r``, m²."""
+        return math.pi / 4 * self.rod_diameter_m**2
+
+    @property
+    def annulus_area_m2(self) -> float:
+        """Effective piston area ``A_p − A_r`` of the flow balance (eq. 2.21), m²."""
+        return self.piston_area_m2 - self.rod_area_m2
+
+    def valve(self, j: int) -> dict[str, float]:
+        """Data of relief valve ``j`` (3 or 4) with the derived orifice area, lift and stages.
+
+        Keys: ``d``, ``area`` (A_v), ``k``, ``preload``, ``mass``, ``damping``, ``orifice_area``
+        (Â* = π d²/4), ``max_lift`` (d/4), ``cracking_pressure`` (k u_i / A_v, end of stage 1),
+        ``full_open_pressure`` (k (u_i + u_max) / A_v, start of stage 3), SI.
+        """
+        if j not in VALVES:
+            raise ValueError(f"valve must be 3 or 4 (got {j})")
+        g = {n: getattr(self, f"valve{j}_{n}") for n in ("orifice_diameter_m", "ball_area_m2")}
+        d, area = g["orifice_diameter_m"], g["ball_area_m2"]
+        k = getattr(self, f"valve{j}_spring_rate_N_per_m")
+        ui = getattr(self, f"valve{j}_preload_m")
+        umax = d / 4.0
+        return {
+            "d": d,
+            "area": area,
+            "k": k,
+            "preload": ui,
+            "mass": getattr(self, f"valve{j}_mass_kg"),
+            "damping": getattr(self, f"valve{j}_damping_N_s_per_m"),
+            "orifice_area": math.pi * d**2 / 4.0,
+            "max_lift": umax,
+            "cracking_pressure": k * ui / area,
+            "full_open_pressure": k * (ui + umax) / area,
+        }
+
+
+# --- flows and pressure ------------------------------------------------------------------------
+
+
+def _sqrt_term(p: ShockParams, dp: float) -> float:
+    """``C_d √(2|Δp|/ρ)``, m/s."""
+    return p.discharge_coefficient * math.sqrt(2.0 * abs(dp) / p.density_kg_per_m3)
+
+
+def orifice_flows(p: ShockParams, dp: float, u3: float = 0.0, u4: float = 0.0) -> dict[str, float]:
+    """Flow through each path at pressure drop ``Δp`` and valve lifts ``u3``, ``u4``, m³/s.
+
+    Eqs. 2.27, 2.28, 2.32/2.33 and 2.36/2.37; positive from side ``a`` to side ``b``.
+    Returns keys ``Q1``, ``Q2``, ``Q3``, ``Q4``, ``Q_leak`` and ``Q`` (their sum).
+    """
+    s = _sqrt_term(p, dp)
+    q1 = math.copysign(p.orifice_1_area_m2 * s, dp)
+    if dp > 0:
+        q2 = p.orifice_2_area_m2 * s
+        q3 = (
+            math.pi
+            * p.valve3_orifice_diameter_m
+            * min(max(u3, 0.0), p.valve3_orifice_diameter_m / 4)
+            * s
+        )
+        q4 = (
+            math.pi
+            * p.valve4_orifice_diameter_m
+            * min(max(u4, 0.0), p.valve4_orifice_diameter_m / 4)
+            * s
+        )
+    else:
+        q2 = q3 = q4 = 0.0
+    ql = p.leakage_conductance_m3_per_Pa_s * dp
+    return {"Q1": q1, "Q2": q2, "Q3": q3, "Q4": q4, "Q_leak": ql, "Q": q1 + q2 + q3 + q4 + ql}
+
+
+def _bracket(p: ShockParams, q: float) -> tuple[float, float]:
+    """Bracket of the flow-balance root for piston flow ``q`` (orifice 1 alone bounds it)."""
+    bound = 0.5 * p.density_kg_per_m3 * (q / (p.discharge_coefficient * p.orifice_1_area_m2)) ** 2
+    if p.leakage_conductance_m3_per_Pa_s > 0:
+        bound = min(bound, abs(q) / p.leakage_conductance_m3_per_Pa_s)
+    bound = bound * (1.0 + 1e-9) + 1e-12
+    return (0.0, bound) if q > 0 else (-bound, 0.0)
+
+
+def _solve(balance: Any, p: ShockParams, q: float) -> float:
+    if q == 0.0:
+        return 0.0
+    lo, hi = _bracket(p, q)
+    return float(brentq(balance, lo, hi, xtol=1e-9, rtol=1e-12, maxiter=200))
+
+
+def pressure_drop(p: ShockParams, zdot: float, u3: float = 0.0, u4: float = 0.0) -> float:
+    """Solve the flow balance ``ż (A_p − A_r) = Σ Q_i(Δp)`` (eqs. 2.21, 2.26) for ``Δp``, Pa.
+
+    Valve lifts are held at ``u3``, ``u4``. Bracketed root finding (``brentq``) on a bracket
+    bounded by orifice 1 alone; the balance is strictly increasing in ``Δp``.
+    """
+    q = zdot * p.annulus_area_m2
+    return _solve(lambda dp: orifice_flows(p, dp, u3, u4)["Q"] - q, p, q)
+
+
+def steady_valve_lift(p: ShockParams, j: int, dp: float) -> float:
+    """Quasi-static lift of relief valve ``j`` at ``Δp``: ``clip(Δp A_v / k − u_i, 0, u_max)``, m.
+
+    Stage 1 below ``k u_i / A_v``, stage 3 above ``k (u_i + u_max) / A_v`` (§2.2.2).
+    """
+    v = p.valve(j)
+    return min(max(dp * v["area"] / v["k"] - v["preload"], 0.0), v["max_lift"])
+
+
+def quasi_static_force(p: ShockParams, z: float, zdot: float) -> tuple[float, float, float, float]:
+    """Damper force with quasi-static valves (steady flow, no valve inertia), N.
+
+    Returns ``(F, Δp, u3, u4)``: ``Δp`` solves the flow balance with the valve lifts that the
+    pressure itself sets (:func:`steady_valve_lift`), again by ``brentq``; ``F`` from eq. 2.25.
+    """
+    q = zdot * p.annulus_area_m2
+
+    def balance(dp: float) -> float:
+        return (
+            orifice_flows(p, dp, steady_valve_lift(p, 3, dp), steady_valve_lift(p, 4, dp))["Q"] - q
+        )
+
+    dp = _solve(balance, p, q)
+    u3, u4 = steady_valve_lift(p, 3, dp), steady_valve_lift(p, 4, dp)
+    return float(dp * p.annulus_area_m2 + gas_force(p, z)), dp, u3, u4
+
+
+def gas_force(p: ShockParams, z: ArrayLike) -> NDArray[np.float64] | float:
+    """Accumulator force ``[MRT/(V0 − A_r z) − p_at] A_r`` (eqs. 2.23–2.25), N.
+
+    Raises
+    ------
+    ParameterError
+        If the rod would exhaust the gas volume.
+    """
+    zz = np.asarray(z, dtype=float)
+    volume = p.gas_volume_m3 - p.rod_area_m2 * zz
+    if np.any(volume <= 0):
+        raise ParameterError(
+            f"gas_volume_m3: the gas is exhausted at z = {float(np.max(zz)):.4g} m"
+        )
+    out = (p.gas_constant_J / volume - p.atmospheric_pressure_Pa) * p.rod_area_m2
+    return float(out) if out.ndim == 0 else out
+
+
+# --- time simulation ------------------------------------------------------------------------
+
+
+@dataclass
+class ShockSimulation:
+    """Time history of a shock simulation (arrays of one length, SI).
+
+    Attributes: ``t``, ``z``, ``zdot``, ``force``, ``gas_force``, ``dp`` (Δp), ``u3``, ``u4``
+    (valve lifts), ``v3``, ``v4`` (valve velocities), ``Q1`` … ``Q4``, ``Q_leak`` and ``Q_piston``
+    (= ż (A_p − A_r)).
+    """
+
+    t: NDArray[np.float64]
+    z: NDArray[np.float64]
+    zdot: NDArray[np.float64]
+    force: NDArray[np.float64]
+    gas_force: NDArray[np.float64]
+    dp: NDArray[np.float64]
+    u3: NDArray[np.float64]
+    u4: NDArray[np.float64]
+    v3: NDArray[np.float64]
+    v4: NDArray[np.float64]
+    Q1: NDArray[np.float64]
+    Q2: NDArray[np.float64]
+    Q3: NDArray[np.float64]
+    Q4: NDArray[np.float64]
+    Q_leak: NDArray[np.float64]
+    Q_piston: NDArray[np.float64]
+
+
+def _valve_step(
+    v: dict[str, float], u: float, w: float, dp: float, dt: float
+) -> tuple[float, float]:
+    """Backward-Euler step of ``m ü + c u̇ + k (u_i + u) = Δp A_v`` with the seat and the stop.
+
+    Returns the new lift and velocity; the lift is a non-decreasing function of ``Δp``.
+    """
+    m, c, k = v["mass"], v["damping"], v["k"]
+    drive = max(dp, 0.0) * v["area"] - k * (v["preload"] + u)
+    w_new = (drive + m * w / dt) / (m / dt + c + k * dt)
+    u_new = u + dt * w_new
+    if u_new <= 0.0:
+        return 0.0, 0.0
+    if u_new >= v["max_lift"]:
+        return v["max_lift"], 0.0
+    return u_new, w_new
+
+
+def simulate(
+    p: ShockParams,
+    t: ArrayLike,
+    z: ArrayLike,
+    zdot: ArrayLike,
+    u0: tuple[float, float] = (0.0, 0.0),
+    v0: tuple[float, float] = (0.0, 0.0),
+) -> ShockSimulation:
+    """Integrate the valve dynamics along a prescribed stroke ``z(t)``, ``ż(t)``.
+
+    The states are the lifts and velocities of valves 3 and 4 (eqs. 2.31, 2.35). Each step
+    advances the valves by backward Euler over ``t[n] → t[n+1]`` and solves the flow balance
+    (eq. 2.26) for ``Δp`` at ``t[n+1]`` by ``brentq`` with the valve lifts of that step, which
+    depend monotonically on ``Δp``; the force follows from eq. 2.25.
+
+    Parameters
+    ----------
+    p : ShockParams
+    t, z, zdot : array_like
+        Increasing times (s), displacement (m) and velocity (m/s) of the driven end.
+    u0, v0 : tuple of float, optional
+        Initial lifts (m) and velocities (m/s) of valves 3 and 4; seated at rest by default.
+
+    Returns
+    -------
+    ShockSimulation
+    """
+    t = np.asarray(t, dtype=float)
+    z = np.asarray(z, dtype=float)
+    zdot = np.asarray(zdot, dtype=float)
+    n = t.size
+    if z.shape != t.shape or zdot.shape != t.shape:
+        raise ValueError("t, z and zdot must have the same shape")
+    if n > 1 and np.any(np.diff(t) <= 0):
+        raise ValueError("t must be strictly increasing")
+    valves = (p.valve(3), p.valve(4))
+    cols = {
+        k: np.zeros(n) for k in ("dp", "u3", "u4", "v3", "v4", "Q1", "Q2", "Q3", "Q4", "Q_leak")
+    }
+    u = list(u0)
+    w = list(v0)
+    area = p.annulus_area_m2
+    for i in range(n):
+        q = zdot[i] * area
+        if i == 0:
+            dp = pressure_drop(p, zdot[i], u[0], u[1])
+        else:
+            dt = t[i] - t[i - 1]
+            uo, wo = tuple(u), tuple(w)
+
+            def balance(
+                x: float, uo: tuple = uo, wo: tuple = wo, dt: float = dt, q: float = q
+            ) -> float:
+                a3, _ = _valve_step(valves[0], uo[0], wo[0], x, dt)
+                a4, _ = _valve_step(valves[1], uo[1], wo[1], x, dt)
+                return orifice_flows(p, x, a3, a4)["Q"] - q
+
+            dp = _solve(balance, p, q)
+            u[0], w[0] = _valve_step(valves[0], uo[0], wo[0], dp, dt)
+            u[1], w[1] = _valve_step(valves[1], uo[1], wo[1], dp, dt)
+        flows = orifice_flows(p, dp, u[0], u[1])
+        cols["dp"][i] = dp
+        cols["u3"][i], cols["u4"][i] = u
+        cols["v3"][i], cols["v4"][i] = w
+        for key in ("Q1", "Q2", "Q3", "Q4", "Q_leak"):
+            cols[key][i] = flows[key]
+    fk = np.asarray(gas_force(p, z), dtype=float) * np.ones(n)
+    force = cols["dp"] * area + fk
+    return ShockSimulation(
+        t=t, z=z, zdot=zdot, force=force, gas_force=fk, Q_piston=zdot * area, **cols
+    )

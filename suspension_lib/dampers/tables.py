@@ -1,0 +1,103 @@
+"""Tables 3.1 and 3.2 beside this model: thesis simulation, thesis experiment, model, errors.
+
+The thesis values come from ``data/thesis`` (:func:`suspension_lib.thesis.load_table`); the
+model values from stroking the calibrated parameter sets on the rig (:mod:`.rig`). Which rows
+were used to calibrate is taken from :mod:`.calibrate` (:data:`~.calibrate.FORK_FIT_ROWS`,
+:data:`~.calibrate.SHOCK_FIT_ROWS`).
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from .. import thesis
+from .calibrate import FORK_FIT_ROWS, SHOCK_FIT_ROWS
+from .fork import ForkDamperParams
+from .rig import DEFAULT_MAX_STEP_S, stroke_fork, stroke_shock, thesis_half_stroke_m
+from .shock import ShockParams
+
+__all__ = ["COLUMNS", "compare_table", "table_3_1", "table_3_2"]
+
+COLUMNS: tuple[str, ...] = (
+    "amplitude_mm",
+    "frequency_hz",
+    "thesis_sim_N",
+    "thesis_exp_N",
+    "model_N",
+    "error_vs_sim_percent",
+    "error_vs_exp_percent",
+    "fitted",
+)
+"""Columns of the comparison tables."""
+
+
+def _frame(table_id: str, model: list[float], fit_rows: tuple[int, ...]) -> pd.DataFrame:
+    df = thesis.load_table(table_id)
+    out = pd.DataFrame(
+        {
+            "amplitude_mm": df.amplitude_mm.astype(float),
+            "frequency_hz": df.frequency_hz.astype(float),
+            "thesis_sim_N": df.delta_force_sim_N.astype(float),
+            "thesis_exp_N": df.delta_force_exp_N.astype(float),
+            "model_N": model,
+        }
+    )
+    out["error_vs_sim_percent"] = 100.0 * (out.model_N - out.thesis_sim_N) / out.thesis_sim_N
+    out["error_vs_exp_percent"] = 100.0 * (out.model_N - out.thesis_exp_N) / out.thesis_exp_N
+    out["fitted"] = [i in fit_rows for i in range(len(out))]
+    return out[list(COLUMNS)]
+
+
+def table_3_1(params: ForkDamperParams | None = None) -> pd.DataFrame:
+    """Table 3.1 (front fork) with this model's ΔF at every row.
+
+    Parameters
+    ----------
+    params : ForkDamperParams, optional
+        The bundled ``betor_fork`` set by default.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`COLUMNS`: the thesis's "amplitude" (read as the stroke) in mm and the
+        frequency in Hz; ΔF of the thesis simulation, the thesis experiment and this model, N;
+        the signed errors ``100 (model − thesis) / thesis`` against both, %; and whether the
+        row was used in the calibration.
+    """
+    p = params or ForkDamperParams.load()
+    df = thesis.load_table("3.1")
+    model = [
+        stroke_fork(p, thesis_half_stroke_m(a), f).delta_force_N
+        for a, f in zip(df.amplitude_mm, df.frequency_hz, strict=True)
+    ]
+    return _frame("3.1", model, FORK_FIT_ROWS)
+
+
+def table_3_2(
+    params: ShockParams | None = None, max_step_s: float = DEFAULT_MAX_STEP_S
+) -> pd.DataFrame:
+    """Table 3.2 (rear shock) with this model's ΔF at every row (columns as :func:`table_3_1`).
+
+    Parameters
+    ----------
+    params : ShockParams, optional
+        The bundled ``works_shock`` set by default.
+    max_step_s : float, optional
+        Largest time step of the valve integration, s.
+    """
+    p = params or ShockParams.load()
+    df = thesis.load_table("3.2")
+    model = [
+        stroke_shock(p, thesis_half_stroke_m(a), f, max_step_s=max_step_s).delta_force_N
+        for a, f in zip(df.amplitude_mm, df.frequency_hz, strict=True)
+    ]
+    return _frame("3.2", model, SHOCK_FIT_ROWS)
+
+
+def compare_table(table_id: str, **kwargs: object) -> pd.DataFrame:
+    """:func:`table_3_1` for ``"3.1"``, :func:`table_3_2` for ``"3.2"``."""
+    if table_id == "3.1":
+        return table_3_1(**kwargs)  # type: ignore[arg-type]
+    if table_id == "3.2":
+        return table_3_2(**kwargs)  # type: ignore[arg-type]
+    raise KeyError(f"unknown damper table {table_id!r}; valid ids: 3.1, 3.2")
