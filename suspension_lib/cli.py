@@ -265,6 +265,10 @@ def _register_more(sub: Any) -> None:
     p_su.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
     p_su.set_defaults(func=cmd_simulate_surface)
 
+    from . import sweep_commands
+
+    sweep_commands.add_parser(sub)
+
     try:
         from .dampers import commands as damper_commands
     except ImportError:  # chapter 3 not built yet
