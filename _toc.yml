@@ -5,4 +5,6 @@ chapters:
   - file: book/scorecard
   - file: book/chapters/ch2_models
   - file: book/chapters/ch3_dampers
+  - file: book/chapters/ch4_system
+  - file: book/chapters/ch5_indices
   - file: book/api

@@ -80,3 +80,11 @@ def thesis_line(ax: Any, value: float, label: str = "thesis", axis: str = "y", *
     """Draw a single published value as a dashed black reference line."""
     style = {"color": "black", "linestyle": "--", "linewidth": 1.0, "label": label, **kw}
     return ax.axhline(value, **style) if axis == "y" else ax.axvline(value, **style)
+
+
+def figure3d(**kwargs: Any) -> tuple[plt.Figure, Any]:
+    """A new figure in the book style with one 3-D axes (response surfaces)."""
+    apply_style()
+    kwargs.setdefault("figsize", (STYLE["figure.figsize"][0], STYLE["figure.figsize"][1] * 1.3))
+    fig = plt.figure(layout="constrained", **kwargs)
+    return fig, fig.add_subplot(projection="3d")

@@ -86,7 +86,7 @@ AIR_VOLUME_FLOOR: float = 1e-6
 # --- kernels (numba) ----------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def stop_engaged(p: np.ndarray, z: float) -> bool:
     """Whether the hydraulic stop acts, eq. 2.47: ``z ≥ Z_c``.
 
@@ -97,7 +97,7 @@ def stop_engaged(p: np.ndarray, z: float) -> bool:
     return z >= p[I_ZC]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def damper_force(p: np.ndarray, zd: float, stop: bool) -> float:
     """Damping force of the leg, N: quadratic + laminar + hydraulic stop (eqs. 2.4, 2.42-2.47).
 
@@ -120,7 +120,7 @@ def damper_force(p: np.ndarray, zd: float, stop: bool) -> float:
     return t * zd * abs(zd) + p[I_LAM] * zd
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def air_force(p: np.ndarray, z: float) -> float:
     """Air-spring force, N, as the listing codes it: ``A (MRT/(V0 - A z) - MRT/V0)``.
 
@@ -140,13 +140,13 @@ def air_force(p: np.ndarray, z: float) -> float:
     return area * (p[I_MRT] / vol - p[I_MRT] / v0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def spring_force(p: np.ndarray, z: float) -> float:
     """Elastic force, N: helical spring ``k z`` plus the air spring :func:`air_force`."""
     return p[I_K] * z + air_force(p, z)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def band_friction(f_coul: float, band: float, v: float) -> float:
     """Coulomb friction with a linear band, eq. 2.49 (and 4.3), N.
 
@@ -157,13 +157,13 @@ def band_friction(f_coul: float, band: float, v: float) -> float:
     return f_coul * v / band
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def seal_friction(p: np.ndarray, zd: float) -> float:
     """Seal friction on the relative velocity ż, eq. 2.49, N (band law)."""
     return band_friction(p[I_SEAL], p[I_BAND], zd)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def guide_friction(p: np.ndarray, xd: float) -> float:
     """Guidance-bearing friction of the test rig on the absolute velocity ẋ, eq. 4.3, N."""
     if p[I_GUIDE] == 0.0:
@@ -171,19 +171,19 @@ def guide_friction(p: np.ndarray, xd: float) -> float:
     return band_friction(p[I_GUIDE], p[I_BAND], xd)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def non_friction_force(p: np.ndarray, z: float, zd: float, stop: bool) -> float:
     """Suspension force without the frictions, N: damping + springs."""
     return damper_force(p, zd, stop) + spring_force(p, z)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def suspension_force(p: np.ndarray, z: float, zd: float, xd: float, stop: bool) -> float:
     """Total suspension force F of eq. 2.50/4.3 with band-law frictions, N (``m ẍ = -F``)."""
     return non_friction_force(p, z, zd, stop) + seal_friction(p, zd) + guide_friction(p, xd)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def held_seal_force(p: np.ndarray, z: float, ydd: float, yd: float, stop: bool) -> float:
     """Seal force needed to keep the mass moving with the base (``ż = 0``), N.
 
@@ -195,7 +195,7 @@ def held_seal_force(p: np.ndarray, z: float, ydd: float, yd: float, stop: bool) 
     return -p[I_MASS] * ydd - non_friction_force(p, z, 0.0, stop) - guide_friction(p, yd)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def thesis_whole_run_stuck(p: np.ndarray, amplitude: float, omega: float) -> bool:
     """The listing's whole-run stick test, eq. 4.1/4.2: ``Y ω² ≤ (F_coul1 + F_coul2)/m``.
 

@@ -174,10 +174,10 @@ class RigResult:
         -------
         matplotlib.axes.Axes
         """
-        import matplotlib.pyplot as plt
+        from .. import plotting
 
         if ax is None:
-            _, ax = plt.subplots(figsize=(5, 3.6))
+            _, ax = plotting.figure()
         if label is None:
             label = f"stroke {2e3 * self.amplitude_m:.1f} mm, {self.frequency_hz:g} Hz"
         if kind == "fd":
