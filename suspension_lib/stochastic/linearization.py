@@ -1,0 +1,962 @@
+"""The six equivalent-linearization methods of chapter 7 (§7.5, Appendix III).
+
+Each method replaces the nonlinear suspension (Coulomb seal friction, quadratic damping, the
+isothermal air spring) by a linear spring-damper ``(k_eq, c_eq)`` and then obtains the
+response spectra of the equivalent linear system directly (§7.5):
+
+    S_a(ω) = |H_a(jω)|² S_i(ω),          |H_a|² = (k² + c²ω²) / D,          (7.1)
+    S_z(ω) = |H_r(jω)/ω²|² S_i(ω),       |H_r|² = (mω²)² / D,               (7.2)
+    D = (k − mω²)² + (cω)²,
+
+``S_a`` the mean-square absolute acceleration per line (the listings' ``SO`` / ``ACC²``) and
+``√S_z = |H_r|·Y/√2`` the rms relative displacement per line (the listings' ``Z = .70711 ·
+amplitude`` / ``DISP``), with ``Y = √(2 S_i)/ω²`` (``AMP``).
+
+Methods (program names of Appendix III in brackets)
+---------------------------------------------------
+
+========  ===========  =========================================================
+method    program      equivalent coefficients
+========  ===========  =========================================================
+SLEM      SHL50        one (c, k) for the spectrum: least squares, over the 40
+                       lines, of the energy per cycle (damping) and the energy
+                       stored over two quarter cycles (stiffness)
+HLEM      HL50         one (c, k): energy balance at one line (the spectrum peak,
+                       or the natural frequency for a flat spectrum)
+DHLEM     EHL50        the HLEM balance at every line: (c_j, k_j)
+SLFM      SL50         as SLEM with force residuals at the rms velocity/travel
+HLFM      PFL50        force balance at one line
+DHLFM     ESL50        the HLFM balance at every line
+========  ===========  =========================================================
+
+Equivalent coefficients (reading notes §5.5, in SI; ``Z`` the relative displacement
+amplitude, ``Ż = ωZ`` its velocity amplitude, ``T`` the quadratic coefficient, ``F`` the
+seal friction, ``L`` a laminar coefficient (kept exactly), ``MRT, V0, A`` the air spring,
+``k_s`` the helical spring):
+
+* energy damping (HL50/EHL50 ``C2``; SHL50's residual): ``c = L + 8TωZ/(3π) + 4F/(πωZ)``
+  (Jacobsen's equivalent viscous damping of a quadratic and of a Coulomb damper);
+* force damping (PFL50/ESL50 ``C2``; SL50's residual): ``c = L + T ż_r + F/ż_r`` with the
+  rms velocity ``ż_r = ωZ/√2``;
+* energy stiffness (HL50/EHL50, SHL50): ``k = k_s − MRT ln(1 − (AZ/V0)²)/Z²`` (the listing
+  writes ``ln((V0+AZ)/V0) + ln((V0−AZ)/V0)``: the isothermal work of the air over a
+  compression and an extension quarter cycle, equated to ``k Z²``);
+* force stiffness (PFL50/ESL50, SL50): ``k = k_s + ½A[MRT/(V0 − Az_r) − MRT/(V0 + Az_r)]/z_r
+  = k_s + MRT A²/(V0² − A²z_r²)`` with ``z_r = Z/√2`` (mean of the compression and
+  extension secants at the rms travel).
+
+Iteration and exit rules (as the listings, restated in SI)
+----------------------------------------------------------
+
+*HL line*: HLEM/HLFM linearize at the spectrum's peak line (7.5 Hz for the field
+spectrum); for a flat spectrum at the natural frequency (tangent stiffness) truncated to a
+line, as the listing's integer ``LIM = FREQ*2`` (§7.5.1(b)); or at a given frequency.
+
+*HL and DHL* (HL50, EHL50, PFL50, ESL50): start ``c = 1 lbf·s/ft``, ``k = k_s``. Repeat:
+``D``, ``Z = mω²Y/√D``, ``C2`` from the formula, ``c ← |C2 + (c − C2)/2|`` (the mean of
+the old value and the formula). Exit to "stuck" when ``c`` exceeds its cap (1e5 lbf·s/ft
+in HL50/PFL50, 1e7 in EHL50/ESL50), when ``Z`` falls below ``DELTA/1000 = 5e-5 ft``, or
+(EHL50, PFL50, ESL50) when ``D ≥ 1e12 (lbf/ft)²``. When ``|c − C2|/C2 ≤`` the damping
+tolerance (the listing's ``DELTA = 0.05``, already relative) and the air spring is on,
+update ``k`` from the formula and go round again until ``|Δk|`` meets the stiffness test
+(the listing's ``10·DELTA = 0.5 lbf/ft``, absolute: 7.30 N/m). ``Z ≥ V0/A`` (1.25 ft, the
+air column exhausted) is the end stop: ``k = 1e5 lbf/ft``. The caps are converted to SI.
+The default tolerances here are tight (:data:`DEFAULT_TOLERANCES`): HL/DHL reproduce a
+linear system to rounding, SL to about 1e-7 relative; :data:`LISTING_TOLERANCES` restores
+the listing's values.
+
+*SL* (SHL50, SL50): alternate a damping search (``k`` fixed) and a stiffness search
+(``c`` fixed) until both change by less than the outer tolerance (listing:
+``|Δk|/10 ≤ DELTA`` and ``|Δc|/10 ≤ DELTA``, i.e. 0.5 lbf/ft and 0.5 lbf·s/ft). Each
+search minimises its objective with the response of the trial system recomputed at every
+trial, by the listings' pattern search: step in one direction while the objective
+decreases; on failure step back 2.1 steps and divide the step by 10. The damping search
+goes down from a start value the listing asks the user for (``TYPE IN CEQ``); here the
+start is the grid point just above the first interior minimum of the objective on a
+logarithmic grid from 1e-4 to 1e2 times the critical damping (the SHL50 objective also
+tends to 0 as ``c → ∞``, where the response vanishes, so a start far above the minimum
+would run away; when the interior minimum disappears the shoulder of the objective is
+used and the result is flagged ``no interior minimum``). The stiffness search goes up
+from ``k − 2·INCK`` with ``INCK = 10 lbf/ft`` as in the listing. The listing stops a search
+when two successive objective values differ by ``DELTA = 0.05`` in its own (lbf·ft)²
+units; that absolute test has no SI meaning, so the search here stops when its step has
+been refined below ``sl_xtol·|x|``.
+
+Deviations from the printed listings (evident bugs; the intended method is implemented)
+----------------------------------------------------------------------------------------
+
+1. SHL50/SL50 ``H2(W)=((M*W)**2.)**2./DENOM(W)`` is ``M⁴ω⁴/D``; the relative
+   transmissibility is ``(Mω²)²/D`` (eq. 7.2), which is used.
+2. SHL50 loop 70 weights every line's energy residual with the ``W`` left over from loop
+   60 (the last line, 20 Hz); each line's own ω is used.
+3. HL50/PFL50 output ``DISP(J)=M*AMP*W**2./SQRT(2.*D)`` for every line J uses the ``AMP`` of
+   the linearization line (it is not recomputed in loop 45); each line's own amplitude is
+   used. ``listing_stale_amplitude=True`` reproduces the listing (the cause, probably, of the
+   large HL displacement errors of Table 7.1).
+4. The listings code π as 3.14 and 2π as 6.28 (OCR also shows 4.28); exact π is used.
+5. EHL50 reports ``DISP = .70711·Z`` and ESL50 ``M·AMP·ω²/√(2D)`` with the ``Z``/``D`` of
+   the last pass, computed before the final ``c`` update; here every output is computed
+   from the final ``(c, k)`` (identical at convergence).
+6. HL50/EHL50's unreachable labels 30/32 (rigid and isolated outputs) and the unused
+   ``ZFRC`` are not reproduced.
+7. SHL50's stiffness residual is garbled in the OCR; it is read as
+   ``½Z²[k − (k_s + |MRT ln((V0+AZ)/V0) + MRT ln((V0−AZ)/V0)|/Z²)]`` (reading notes §5.5),
+   the per-line form of the HLEM energy stiffness.
+
+The model linearized is the Appendix III one: one quadratic coefficient (the mean of the
+compression and extension coefficients of the parameter set), the seal friction, the air
+spring as the engine codes it (preload subtracted) and an optional laminar term. The
+guidance friction and the hydraulic stop are not linearized (both are 0 in the
+``stochastic`` set).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from .. import units
+from ..params import ParameterError, SystemParams
+from .spectra import Spectrum
+
+METHODS: tuple[str, ...] = ("SLEM", "HLEM", "DHLEM", "SLFM", "HLFM", "DHLFM")
+"""The six methods, in the row order of Tables 7.1 and 7.2."""
+PROGRAMS: dict[str, str] = {
+    "SLEM": "SHL50",
+    "HLEM": "HL50",
+    "DHLEM": "EHL50",
+    "SLFM": "SL50",
+    "HLFM": "PFL50",
+    "DHLFM": "ESL50",
+}
+"""Appendix III program of each method."""
+CASES: dict[str, tuple[float, float, float]] = {
+    "coulomb": (0.0, 0.0, 1.0),
+    "quadratic": (1.0, 0.0, 0.0),
+    "coulomb_quadratic": (1.0, 0.0, 1.0),
+    "all": (1.0, 1.0, 1.0),
+}
+"""Nonlinearity cases of Tables 7.1/7.2 → the listings' switches (X(1) VEL2, X(2) SPRING,
+X(3) FCOUL): quadratic damping, air spring, Coulomb friction."""
+
+RMS_FACTOR = 1.0 / math.sqrt(2.0)
+"""rms of a harmonic over its amplitude (the listings' .70711)."""
+
+
+# --- nonlinearity switches --------------------------------------------------------------
+
+
+def case_switches(case: str | Sequence[float]) -> tuple[float, float, float]:
+    """The switches ``(X(1) VEL2, X(2) SPRING, X(3) FCOUL)`` of a case name or a triple.
+
+    Raises
+    ------
+    ParameterError
+        On an unknown case name or a malformed triple.
+    """
+    if isinstance(case, str):
+        if case not in CASES:
+            raise ParameterError(f"case: must be one of {', '.join(CASES)} (got {case!r})")
+        return CASES[case]
+    values = tuple(float(v) for v in case)
+    if len(values) != 3 or not all(math.isfinite(v) and v >= 0.0 for v in values):
+        raise ParameterError("case: a triple of three finite scale factors >= 0 is needed")
+    return values  # type: ignore[return-value]
+
+
+def case_name(case: str | Sequence[float]) -> str:
+    """A display name of a case (the name itself, or ``X=(x1,x2,x3)``)."""
+    if isinstance(case, str):
+        case_switches(case)
+        return case
+    x = case_switches(case)
+    for name, sw in CASES.items():
+        if sw == x:
+            return name
+    return "X=(" + ",".join(f"{v:g}" for v in x) + ")"
+
+
+def apply_case(params: SystemParams, case: str | Sequence[float]) -> SystemParams:
+    """Apply the listings' nonlinearity switches to a parameter set.
+
+    ``X(1)`` scales the quadratic damping (both directions), ``X(2)`` the air-spring area
+    (SHL50, SL50 and SM50 scale ``AC``; HL50/EHL50/PFL50/ESL50 scale ``MRT`` instead, the
+    same for the 0/1 switches of the tables), ``X(3)`` the seal friction.
+
+    Parameters
+    ----------
+    params : SystemParams
+        The parameter set (e.g. ``ParameterSet.load("stochastic").system``).
+    case : str or triple
+        ``"coulomb"``, ``"quadratic"``, ``"coulomb_quadratic"``, ``"all"`` (:data:`CASES`),
+        or the three scale factors.
+
+    Returns
+    -------
+    SystemParams
+        A validated copy (via :meth:`SystemParams.replace`).
+    """
+    x1, x2, x3 = case_switches(case)
+    return params.replace(
+        quadratic_damping_compression_kg_per_m=params.quadratic_damping_compression_kg_per_m * x1,
+        quadratic_damping_extension_kg_per_m=params.quadratic_damping_extension_kg_per_m * x1,
+        air_area_m2=params.air_area_m2 * x2,
+        seal_friction_N=params.seal_friction_N * x3,
+    )
+
+
+# --- the model to linearize -------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class NonlinearTerms:
+    """The Appendix III model in SI: what the methods linearize.
+
+    Attributes
+    ----------
+    mass_kg, spring_rate_N_per_m : float
+        m and the helical spring k_s.
+    laminar_N_s_per_m : float
+        A laminar (linear) damping coefficient L, kept exactly.
+    quadratic_kg_per_m : float
+        T (mean of the compression and extension coefficients).
+    coulomb_N : float
+        Seal friction F.
+    gas_constant_J, air_volume_m3, air_area_m2 : float
+        MRT, V0 and A of the air spring (A = 0 or MRT = 0: off).
+    """
+
+    mass_kg: float
+    spring_rate_N_per_m: float
+    laminar_N_s_per_m: float
+    quadratic_kg_per_m: float
+    coulomb_N: float
+    gas_constant_J: float
+    air_volume_m3: float
+    air_area_m2: float
+
+    @classmethod
+    def from_params(cls, params: SystemParams) -> NonlinearTerms:
+        """Take the linearized terms from a parameter set (see the module docstring)."""
+        return cls(
+            mass_kg=params.mass_kg,
+            spring_rate_N_per_m=params.spring_rate_N_per_m,
+            laminar_N_s_per_m=params.laminar_damping_N_s_per_m,
+            quadratic_kg_per_m=0.5
+            * (
+                params.quadratic_damping_compression_kg_per_m
+                + params.quadratic_damping_extension_kg_per_m
+            ),
+            coulomb_N=params.seal_friction_N,
+            gas_constant_J=params.air_gas_constant_J,
+            air_volume_m3=params.air_volume_m3,
+            air_area_m2=params.air_area_m2,
+        )
+
+    @property
+    def air_on(self) -> bool:
+        """Whether the air spring acts (``A > 0`` and ``MRT > 0``)."""
+        return self.air_area_m2 > 0.0 and self.gas_constant_J > 0.0
+
+    @property
+    def exhaustion_travel_m(self) -> float:
+        """Travel at which the air column is exhausted, ``V0/A`` (the listings' 1.25 ft)."""
+        return self.air_volume_m3 / self.air_area_m2 if self.air_on else math.inf
+
+    @property
+    def tangent_stiffness_N_per_m(self) -> float:
+        """Small-amplitude stiffness ``k_s + MRT A²/V0²``, N/m."""
+        air = self.gas_constant_J * self.air_area_m2**2 / self.air_volume_m3**2
+        return self.spring_rate_N_per_m + (air if self.air_on else 0.0)
+
+    @property
+    def natural_frequency_hz(self) -> float:
+        """``√(k_tangent/m)/2π``, Hz (where HLEM/HLFM linearize for a flat spectrum)."""
+        return math.sqrt(self.tangent_stiffness_N_per_m / self.mass_kg) / (2.0 * math.pi)
+
+
+# --- equivalent coefficients (Appendix III formulas) ------------------------------------
+
+
+def energy_damping(
+    omega: float | np.ndarray,
+    amplitude_m: float | np.ndarray,
+    quadratic_kg_per_m: float = 0.0,
+    coulomb_N: float = 0.0,
+    laminar_N_s_per_m: float = 0.0,
+) -> np.ndarray:
+    """Harmonic (energy) equivalent damping, ``L + 8TωZ/(3π) + 4F/(πωZ)``, N·s/m.
+
+    HL50/EHL50 ``C2=8.*C(1)*T*W*Z/(3.*3.14)+4.*FCOUL*Z/(3.14*W*Z**2.)``: the energy a
+    quadratic (``T ż|ż|``) and a Coulomb (``F sgn ż``) damper dissipate per cycle of
+    ``z = Z sin ωt``, equated to ``π c ω Z²`` (Jacobsen/Den Hartog).
+    """
+    w = np.asarray(omega, float)
+    z = np.asarray(amplitude_m, float)
+    with np.errstate(divide="ignore"):
+        return (
+            laminar_N_s_per_m
+            + 8.0 * quadratic_kg_per_m * w * z / (3.0 * math.pi)
+            + 4.0 * coulomb_N / (math.pi * w * z)
+        )
+
+
+def force_damping(
+    omega: float | np.ndarray,
+    amplitude_m: float | np.ndarray,
+    quadratic_kg_per_m: float = 0.0,
+    coulomb_N: float = 0.0,
+    laminar_N_s_per_m: float = 0.0,
+) -> np.ndarray:
+    """Harmonic (force) equivalent damping, ``L + T ż_r + F/ż_r``, ``ż_r = ωZ/√2``, N·s/m.
+
+    PFL50/ESL50 ``C2=(C(1)*T*(W*Z*.70711)**2.+FCOUL)/(Z*W*.70711)``: the damper force at
+    the rms relative velocity divided by that velocity.
+    """
+    v = RMS_FACTOR * np.asarray(omega, float) * np.asarray(amplitude_m, float)
+    with np.errstate(divide="ignore"):
+        return laminar_N_s_per_m + quadratic_kg_per_m * v + coulomb_N / v
+
+
+def energy_stiffness(amplitude_m: float | np.ndarray, terms: NonlinearTerms) -> np.ndarray:
+    """Harmonic (energy) equivalent stiffness ``k_s − MRT ln(1 − (AZ/V0)²)/Z²``, N/m.
+
+    HL50/EHL50 ``K=RK-(MRT*LOG((VO+AC*Z)/VO)+MRT*LOG((VO-AC*Z)/VO))/Z**2.``. Equals the
+    tangent stiffness at ``Z → 0``; infinite at the exhaustion travel ``Z = V0/A``.
+    """
+    z = np.asarray(amplitude_m, float)
+    if not terms.air_on:
+        return np.full(z.shape, terms.spring_rate_N_per_m)
+    u2 = (terms.air_area_m2 * z / terms.air_volume_m3) ** 2
+    tangent = terms.gas_constant_J * terms.air_area_m2**2 / terms.air_volume_m3**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        air = np.where(z > 0.0, -terms.gas_constant_J * np.log1p(-u2) / z**2, tangent)
+    return terms.spring_rate_N_per_m + np.where(u2 < 1.0, air, np.inf)
+
+
+def force_stiffness(amplitude_m: float | np.ndarray, terms: NonlinearTerms) -> np.ndarray:
+    """Harmonic (force) equivalent stiffness at the rms travel ``z_r = Z/√2``, N/m.
+
+    PFL50/ESL50 ``K=RK+((MRT/(VO-AC*Z*.70711)-PA)-(MRT/(VO+AC*Z*.70711)-PA))*.5*AC/
+    (Z*.70711)`` = ``k_s + MRT A²/(V0² − A² z_r²)``.
+    """
+    z = RMS_FACTOR * np.asarray(amplitude_m, float)
+    if not terms.air_on:
+        return np.full(z.shape, terms.spring_rate_N_per_m)
+    a, v0 = terms.air_area_m2, terms.air_volume_m3
+    denom = v0**2 - (a * z) ** 2
+    with np.errstate(divide="ignore"):
+        air = np.where(denom > 0.0, terms.gas_constant_J * a**2 / denom, np.inf)
+    return terms.spring_rate_N_per_m + air
+
+
+# --- classical Gaussian statistical linearization (for reference and tests) -------------
+
+
+def gaussian_equivalent_damping(
+    force: Callable[[np.ndarray], np.ndarray], sigma_m_per_s: float
+) -> float:
+    """Gaussian statistical-linearization coefficient ``E[ż f(ż)]/E[ż²]``, N·s/m.
+
+    The classical equivalent damping of a force law ``f(ż)`` for a zero-mean Gaussian
+    velocity of standard deviation σ (Caughey; Roberts & Spanos), by adaptive quadrature on
+    each half line (so a jump of ``f`` at ż = 0, as Coulomb friction, is handled). The
+    listings do *not* use it (§7.5.1: "the usual procedure ... of assuming Gaussian
+    distributed dynamic quantities is forgone"); it is given for comparison. Closed forms:
+    ``T√(8/π)σ`` for ``T ż|ż|``, ``F√(2/π)/σ`` for ``F sgn ż``, ``3aσ²`` for ``a ż³``.
+
+    Parameters
+    ----------
+    force : callable
+        Vectorised force law f(ż), N.
+    sigma_m_per_s : float
+        Standard deviation of ż, m/s (> 0).
+    """
+    from scipy.integrate import quad
+
+    if not sigma_m_per_s > 0.0:
+        raise ValueError("sigma_m_per_s: must be > 0")
+    sigma = float(sigma_m_per_s)
+
+    def integrand(v: float) -> float:
+        density = math.exp(-0.5 * (v / sigma) ** 2) / (sigma * math.sqrt(2.0 * math.pi))
+        return v * float(np.asarray(force(np.array([v])))[0]) * density
+
+    upper = quad(integrand, 0.0, np.inf, epsabs=0.0, epsrel=1e-11, limit=200)[0]
+    lower = quad(integrand, -np.inf, 0.0, epsabs=0.0, epsrel=1e-11, limit=200)[0]
+    return (upper + lower) / sigma**2
+
+
+# --- tolerances -------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """Convergence tests and caps of the iterations (see the module docstring).
+
+    Attributes
+    ----------
+    damping_rtol : float
+        HL/DHL: ``|c − C2|/C2`` test (listing: DELTA = 0.05).
+    stiffness_atol_N_per_m, stiffness_rtol : float
+        HL/DHL: ``|Δk| ≤ atol + rtol·|k|`` (listing: 10·DELTA = 0.5 lbf/ft, absolute).
+    sl_xtol : float
+        SL: a search stops when its step falls below ``sl_xtol·|x|``.
+    sl_outer_rtol : float
+        SL: alternation stops when ``|Δc| ≤ rtol·c`` and ``|Δk| ≤ rtol·k``.
+    min_amplitude_m : float
+        HL/DHL "stuck" exit, ``Z ≤`` this (listing: DELTA/1000 ft).
+    max_iterations : int
+        Safeguard on every loop (the listings have none).
+    sl_max_outer : int
+        SL: most damping/stiffness alternations.
+    """
+
+    damping_rtol: float = 1e-12
+    stiffness_atol_N_per_m: float = 0.0
+    stiffness_rtol: float = 1e-12
+    sl_xtol: float = 1e-10
+    sl_outer_rtol: float = 1e-7
+    min_amplitude_m: float = 0.05 / 1000.0 * units.FT_TO_M
+    max_iterations: int = 20000
+    sl_max_outer: int = 200
+
+
+DEFAULT_TOLERANCES = Tolerances()
+"""Tight tolerances: HL/DHL return a linear system to rounding; SL to ~1e-7 relative (the
+minimum of a least-squares objective is only located to about √ε)."""
+LISTING_TOLERANCES = Tolerances(
+    damping_rtol=0.05,
+    stiffness_atol_N_per_m=0.5 * units.LBF_PER_FT_TO_N_PER_M,
+    stiffness_rtol=0.0,
+    sl_xtol=1e-4,
+    sl_outer_rtol=0.5 * units.LBF_PER_FT_TO_N_PER_M / (141.6 * units.LBF_PER_FT_TO_N_PER_M),
+)
+"""The listings' DELTA = 0.05 rules (SL ones restated relative to the listing's k_s)."""
+
+#: Caps of the HL iterations (listing values converted to SI). ``None``: no such test.
+_DAMPING_CAP = {
+    "HLEM": 1e5 * units.LBF_S_PER_FT_TO_N_S_PER_M,
+    "DHLEM": 1e7 * units.LBF_S_PER_FT_TO_N_S_PER_M,
+    "HLFM": 1e5 * units.LBF_S_PER_FT_TO_N_S_PER_M,
+    "DHLFM": 1e7 * units.LBF_S_PER_FT_TO_N_S_PER_M,
+}
+_DENOMINATOR_CAP: dict[str, float | None] = {
+    "HLEM": None,
+    "DHLEM": 1e12 * units.LBF_PER_FT_TO_N_PER_M**2,
+    "HLFM": 1e12 * units.LBF_PER_FT_TO_N_PER_M**2,
+    "DHLFM": 1e12 * units.LBF_PER_FT_TO_N_PER_M**2,
+}
+START_DAMPING_N_S_PER_M = 1.0 * units.LBF_S_PER_FT_TO_N_S_PER_M
+"""HL/DHL start ``C1=1.`` (lbf·s/ft)."""
+END_STOP_STIFFNESS_N_PER_M = 1e5 * units.LBF_PER_FT_TO_N_PER_M
+"""HL/DHL end stop ``K=10E4`` (lbf/ft) when ``Z ≥ V0/A``."""
+SL_STIFFNESS_STEP_N_PER_M = 10.0 * units.LBF_PER_FT_TO_N_PER_M
+"""SL stiffness search step ``INCK=10.`` (lbf/ft)."""
+SL_CLIP = {"SLEM": 0.9, "SLFM": 1.0}
+"""SL amplitude clip as a fraction of V0/A (SHL50 ``ZMAX=.9*VO/AC``, SL50 ``ZMAX=VO/AC``)."""
+
+
+# --- linear response --------------------------------------------------------------------
+
+
+def linear_response(
+    mass_kg: float,
+    damping: float | np.ndarray,
+    stiffness: float | np.ndarray,
+    spectrum: Spectrum,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Response spectra of a linear system, eqs. 7.1 and 7.2.
+
+    Parameters
+    ----------
+    mass_kg : float
+        m.
+    damping, stiffness : float or ndarray
+        c (N·s/m) and k (N/m), one value or one per line.
+    spectrum : Spectrum
+        The input spectrum S_i.
+
+    Returns
+    -------
+    ms_acceleration : ndarray
+        ``|H_a|² S_i``, (m/s²)² per line (eq. 7.1).
+    rms_displacement_m : ndarray
+        ``√(|H_r/ω²|² S_i) = |H_r| Y/√2``, m per line (eq. 7.2).
+    """
+    w = spectrum.omega_rad_per_s
+    c = np.broadcast_to(np.asarray(damping, float), w.shape)
+    k = np.broadcast_to(np.asarray(stiffness, float), w.shape)
+    s = spectrum.ms_acceleration_m2_per_s4
+    acc = np.empty_like(w)
+    disp = np.empty_like(w)
+    for i in range(w.size):  # scalar loop: infinite c or k (stuck, end stop) handled exactly
+        ha2, hr2 = _transmissibilities(mass_kg, float(c[i]), float(k[i]), float(w[i]))
+        acc[i] = ha2 * s[i]
+        disp[i] = math.sqrt(hr2 * s[i]) / w[i] ** 2
+    return acc, disp
+
+
+def _transmissibilities(m: float, c: float, k: float, w: float) -> tuple[float, float]:
+    """``|H_a|²`` and ``|H_r|²`` of eqs. 7.1/7.2, with the rigid limits for c or k → ∞."""
+    if math.isinf(c) or math.isinf(k):
+        return 1.0, 0.0
+    d = (k - m * w * w) ** 2 + (c * w) ** 2
+    if d == 0.0:
+        return math.inf, math.inf
+    return (k * k + (c * w) ** 2) / d, (m * w * w) ** 2 / d
+
+
+# --- results ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class LinearizationResult:
+    """Response spectra and equivalent coefficients of one method.
+
+    Attributes
+    ----------
+    method : str
+        One of :data:`METHODS`.
+    case : str
+        Nonlinearity case (:data:`CASES`) or ``"custom"``.
+    spectrum_name : str
+        Input spectrum name; ``is_reconstruction`` says whether it is the reconstruction.
+    is_reconstruction : bool
+        Whether the input spectrum is the reconstructed field spectrum.
+    frequencies_hz, input_ms_acceleration : ndarray
+        The lines and their S_i, (m/s²)².
+    ms_acceleration : ndarray
+        Mean-square absolute acceleration per line (eq. 7.1), (m/s²)².
+    rms_displacement_m : ndarray
+        Rms relative displacement per line (eq. 7.2), m.
+    equivalent_damping_N_s_per_m, equivalent_stiffness_N_per_m : ndarray
+        c_eq, k_eq per line (the global value broadcast for SL and HL methods).
+    linearization_frequency_hz : float or None
+        The line where HLEM/HLFM linearize (None for the others).
+    iterations : ndarray
+        Iterations used (per line for DHL; one value broadcast otherwise).
+    exit_reason : tuple of str
+        Per line: ``converged``, ``damping cap``, ``amplitude floor``, ``denominator cap``,
+        ``end stop``, ``no excitation``, ``max iterations`` or (SL) ``no interior minimum``.
+    notes : tuple of str
+        Listing deviations and assumptions that apply to this result.
+    """
+
+    method: str
+    case: str
+    spectrum_name: str
+    is_reconstruction: bool
+    frequencies_hz: np.ndarray
+    input_ms_acceleration: np.ndarray
+    ms_acceleration: np.ndarray
+    rms_displacement_m: np.ndarray
+    equivalent_damping_N_s_per_m: np.ndarray
+    equivalent_stiffness_N_per_m: np.ndarray
+    linearization_frequency_hz: float | None = None
+    iterations: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
+    exit_reason: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
+
+    @property
+    def label(self) -> str:
+        """``METHOD (case, spectrum[ reconstruction])`` for legends."""
+        spec = self.spectrum_name + (" (reconstruction)" if self.is_reconstruction else "")
+        return f"{self.method} ({self.case}, {spec})"
+
+    def plot(self, axes: Any = None, truth: Any = None, **kwargs: Any) -> Any:
+        """Plot the ms acceleration and rms displacement spectra (Figs. 7.10-7.13 style).
+
+        Parameters
+        ----------
+        axes : pair of Axes, optional
+            Where to draw; a new two-panel figure if ``None``.
+        truth : TrueResponse, optional
+            Drawn beside the method (black).
+        **kwargs
+            Passed to ``Axes.plot`` for the method's curves.
+        """
+        from .. import plotting
+
+        if axes is None:
+            _, axes = plotting.figure(ncols=2)
+        kwargs.setdefault("label", self.method)
+        kwargs.setdefault("marker", ".")
+        axes[0].plot(self.frequencies_hz, self.ms_acceleration, **kwargs)
+        axes[1].plot(self.frequencies_hz, self.rms_displacement_m * 1e3, **kwargs)
+        if truth is not None:
+            style = {"color": "black", "linewidth": 1.2, "label": "true (SM50)"}
+            axes[0].plot(truth.frequencies_hz, truth.ms_acceleration, **style)
+            axes[1].plot(truth.frequencies_hz, truth.rms_displacement_m * 1e3, **style)
+        spec = self.spectrum_name + (" (reconstruction)" if self.is_reconstruction else "")
+        plotting.label(axes[0], "frequency f [Hz]", "ms acceleration [(m/s²)²]", spec)
+        plotting.label(axes[1], "frequency f [Hz]", "rms relative displacement [mm]", self.case)
+        for ax in axes:
+            ax.legend()
+        return axes
+
+
+# --- pattern search of SHL50/SL50 -------------------------------------------------------
+
+
+def _pattern_search(
+    objective: Callable[[float], float],
+    start: float,
+    step: float,
+    direction: float,
+    xtol: float,
+    max_evaluations: int,
+) -> tuple[float, int]:
+    """The listings' one-directional search with back-off (SHL50/SL50 loops 20 and 80).
+
+    From ``start`` take steps ``direction·step`` while the objective decreases and x stays
+    > 0. On failure go back 2.1 steps and divide the step by 10 (``CEQ1=CEQ1+(21./10.)*INC;
+    INC=INC/10.``; the search then restarts from there, re-bracketing the best point).
+    Stops when ``step < xtol·|best|``. Returns the best point and the evaluations used.
+    """
+    x = start
+    previous = math.inf
+    best_x, best_f = start, objective(start)
+    evaluations = 1
+    while evaluations < max_evaluations:
+        trial = x + direction * step
+        value = objective(trial) if trial > 0.0 else math.inf
+        evaluations += 1
+        if value < best_f:
+            best_x, best_f = trial, value
+        if value < previous and trial > 0.0:
+            previous = value
+            x = trial
+            continue
+        if step <= xtol * max(abs(best_x), 1e-300):
+            break
+        x = trial - direction * 2.1 * step
+        step /= 10.0
+        previous = math.inf
+    return best_x, evaluations
+
+
+def _grid_start(
+    objective: Callable[[float], float], lo: float, hi: float, n: int
+) -> tuple[float, float, bool]:
+    """Start for the damping search: the grid point above the first interior minimum.
+
+    Returns ``(start, step, found)``: the search then descends from ``start`` in steps
+    ``step``. Without an interior minimum (the objective falls all the way to the top of the
+    grid, the response vanishing as c grows) the start is the shoulder of the objective, the
+    point of least slope in ``log c``, and ``found`` is ``False``.
+    """
+    grid = np.geomspace(lo, hi, n)
+    values = np.array([objective(float(c)) for c in grid])
+    interior = [
+        i for i in range(1, n - 1) if values[i] <= values[i - 1] and values[i] <= values[i + 1]
+    ]
+    found = bool(interior)
+    if found:
+        i = interior[0]
+    else:
+        slope = np.abs(np.diff(values))
+        i = int(np.argmin(slope[:-1]))
+    return float(grid[i + 1]), float(grid[i + 1] - grid[i]), found
+
+
+# --- the methods ------------------------------------------------------------------------
+
+
+def _sl_method(
+    method: str, terms: NonlinearTerms, spectrum: Spectrum, tol: Tolerances
+) -> tuple[float, float, int, str]:
+    """SHL50 (energy) or SL50 (force): one (c, k) for the whole spectrum."""
+    m = terms.mass_kg
+    w = spectrum.omega_rad_per_s
+    s = spectrum.ms_acceleration_m2_per_s4
+    amp_in = spectrum.amplitudes_m()
+    t_q, f_c, lam = terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
+    energy = method == "SLEM"
+    clip = SL_CLIP[method] * terms.exhaustion_travel_m
+
+    def rel_amplitude(c: float, k: float) -> np.ndarray:
+        # Z_j = |H_r| Y_j (deviation 1: (Mω²)²/D, not M⁴ω⁴/D)
+        d = (k - m * w * w) ** 2 + (c * w) ** 2
+        return m * w * w * amp_in / np.sqrt(d)
+
+    def damping_objective(c: float, k: float) -> float:
+        zdot = w * rel_amplitude(c, k)  # ZDOT(J) = SQRT(H2*2*SI)/W, velocity amplitude
+        if energy:
+            # SHL50 loop 70, each line with its own ω (deviation 2):
+            # [(Ż²/ω)(c − L − 8TŻ/(3π) − 4F/(πŻ))]², written without dividing by Ż
+            r = (zdot**2 * (c - lam) - 8.0 * t_q * zdot**3 / (3.0 * math.pi)) / w
+            r -= 4.0 * f_c * zdot / (math.pi * w)
+        else:
+            # SL50 loop 70: [c ż_r − (L ż_r + T ż_r² + F)]², ż_r = .70711 Ż
+            v = RMS_FACTOR * zdot
+            r = (c - lam) * v - t_q * v**2 - np.where(s > 0.0, f_c, 0.0)
+        return float(np.sum(r**2))
+
+    def stiffness_objective(k: float, c: float) -> float:
+        z = np.minimum(rel_amplitude(c, k), clip)  # IF(Z/.70711 .GT. ZMAX) clip
+        if energy:
+            # SHL50 loop 75 (deviation 7): ½Z²(k − k_s) − ½|MRT ln(1 − (AZ/V0)²)|
+            air = 0.0
+            if terms.air_on:
+                u2 = (terms.air_area_m2 * z / terms.air_volume_m3) ** 2
+                air = np.abs(terms.gas_constant_J * np.log1p(-u2))
+            r = 0.5 * z**2 * (k - terms.spring_rate_N_per_m) - 0.5 * air
+        else:
+            # SL50 loop 75: k z_r − (k_s z_r + |MRT/(V0 − A z_r) − MRT/(V0 + A z_r)|·½A)
+            zr = RMS_FACTOR * z
+            air = 0.0
+            if terms.air_on:
+                a, v0, mrt = terms.air_area_m2, terms.air_volume_m3, terms.gas_constant_J
+                air = np.abs(mrt / (v0 - a * zr) - mrt / (v0 + a * zr)) * 0.5 * a
+            r = (k - terms.spring_rate_N_per_m) * zr - air
+        return float(np.sum(r**2))
+
+    k = terms.spring_rate_N_per_m
+    c_crit = 2.0 * math.sqrt(terms.tangent_stiffness_N_per_m * m)
+    c = math.nan
+    iterations = 0
+    budget = tol.max_iterations
+    found = True
+    for iterations in range(1, tol.sl_max_outer + 1):  # noqa: B007 (reported)
+        c_last, k_last = c, k
+        start, step, found = _grid_start(
+            lambda cc, kk=k: damping_objective(cc, kk), 1e-4 * c_crit, 1e2 * c_crit, 121
+        )
+        c, _ = _pattern_search(
+            lambda cc, kk=k: damping_objective(cc, kk), start, step, -1.0, tol.sl_xtol, budget
+        )
+        k_start = max(k - 2.0 * SL_STIFFNESS_STEP_N_PER_M, 1e-9 * terms.spring_rate_N_per_m)
+        k, _ = _pattern_search(
+            lambda kk, cc=c: stiffness_objective(kk, cc),
+            k_start,
+            SL_STIFFNESS_STEP_N_PER_M,
+            +1.0,
+            tol.sl_xtol,
+            budget,
+        )
+        if (
+            math.isfinite(c_last)
+            and abs(c - c_last) <= tol.sl_outer_rtol * abs(c)
+            and abs(k - k_last) <= tol.sl_outer_rtol * abs(k)
+        ):
+            return c, k, iterations, "converged" if found else "no interior minimum"
+    return c, k, iterations, "max iterations"
+
+
+def _harmonic_iteration(
+    method: str, terms: NonlinearTerms, omega: float, amplitude: float, tol: Tolerances
+) -> tuple[float, float, int, str]:
+    """HL50/EHL50/PFL50/ESL50 loop 20: (c, k) at one line; see the module docstring."""
+    if amplitude <= 0.0:
+        return math.nan, math.nan, 0, "no excitation"
+    m = terms.mass_kg
+    energy = method in ("HLEM", "DHLEM")
+    damping = energy_damping if energy else force_damping
+    stiffness = energy_stiffness if energy else force_stiffness
+    c_cap = _DAMPING_CAP[method]
+    d_cap = _DENOMINATOR_CAP[method]
+    c = START_DAMPING_N_S_PER_M
+    k = terms.spring_rate_N_per_m
+    for it in range(1, tol.max_iterations + 1):
+        d = (k - m * omega * omega) ** 2 + (omega * c) ** 2
+        z = m * omega * omega * amplitude / math.sqrt(d)
+        c2 = float(
+            damping(omega, z, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m)
+        )
+        err = c - c2
+        converged_c = abs(err) <= tol.damping_rtol * abs(c2) if math.isfinite(c2) else False
+        c = abs(c2 + err / 2.0)
+        if c >= c_cap or not math.isfinite(c):
+            return math.inf, k, it, "damping cap"
+        if abs(z) <= tol.min_amplitude_m:
+            return math.inf, k, it, "amplitude floor"
+        if d_cap is not None and d >= d_cap:
+            return math.inf, k, it, "denominator cap"
+        if not converged_c:
+            continue
+        if not terms.air_on:
+            return c, k, it, "converged"
+        if z >= terms.exhaustion_travel_m:
+            return c, END_STOP_STIFFNESS_N_PER_M, it, "end stop"
+        k_old = k
+        k = float(stiffness(z, terms))
+        if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
+            return c, k, it, "converged"
+    return c, k, tol.max_iterations, "max iterations"
+
+
+def _linearization_line(
+    spectrum: Spectrum, terms: NonlinearTerms, frequency_hz: float | None
+) -> int:
+    """Index of the HLEM/HLFM line (§7.5.1(b); HL50 ``TYPE IN FREQ*2``, ``READ*,LIM``).
+
+    A given frequency: the nearest line. Otherwise the peak line of the spectrum; for a flat
+    spectrum the natural frequency f_n (tangent stiffness), truncated to a line as the
+    listing's integer ``LIM = FREQ*2`` would be (the largest line ≤ f_n, else the first):
+    1.11 Hz (spring only) and 1.25 Hz (with the air) both give the 1.0 Hz line.
+    """
+    f = spectrum.frequencies_hz
+    if frequency_hz is not None:
+        return int(np.argmin(np.abs(f - frequency_hz)))
+    s = spectrum.ms_acceleration_m2_per_s4
+    if not np.allclose(s, s[0], rtol=1e-9, atol=0.0):
+        return int(np.argmax(s))
+    below = np.nonzero(f <= terms.natural_frequency_hz * (1.0 + 1e-12))[0]
+    return int(below[-1]) if below.size else 0
+
+
+_NOTES = {
+    "SLEM": (
+        "SHL50: H2 = (Mω²)²/D used for the printed M⁴ω⁴/D",
+        "SHL50: each line's own ω in the energy residual (listing: stale W of loop 60)",
+        "SHL50: stiffness residual read as ½Z²[k − k_s − |MRT ln(1−(AZ/V0)²)|/Z²] (OCR garbled)",
+        "SHL50: start of the damping search from a log grid (listing: typed-in CEQ)",
+    ),
+    "SLFM": (
+        "SL50: H2 = (Mω²)²/D used for the printed M⁴ω⁴/D",
+        "SL50: start of the damping search from a log grid (listing: typed-in CEQ)",
+    ),
+    "HLEM": ("HL50: each line's own AMP in DISP (listing: the AMP of the linearization line)",),
+    "HLFM": ("PFL50: each line's own AMP in DISP (listing: the AMP of the linearization line)",),
+    "DHLEM": (),
+    "DHLFM": (),
+}
+
+
+def linearize(
+    params: SystemParams,
+    spectrum: Spectrum,
+    method: str,
+    case: str | Sequence[float] = "all",
+    linearization_frequency_hz: float | None = None,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+    listing_stale_amplitude: bool = False,
+) -> LinearizationResult:
+    """Equivalent linearization of the suspension and its response spectra (§7.5).
+
+    Parameters
+    ----------
+    params : SystemParams
+        The parameter set before the switches (``ParameterSet.load("stochastic").system``
+        is the Appendix III set).
+    spectrum : Spectrum
+        Input spectrum (``spectra.load("white" | "field" | path)``).
+    method : str
+        One of :data:`METHODS`.
+    case : str or triple
+        Nonlinearity case applied with :func:`apply_case` (default ``"all"``).
+    linearization_frequency_hz : float, optional
+        HLEM/HLFM: the line to linearize at (nearest line used). Default: the peak line of
+        the spectrum, or for a flat one the natural frequency truncated to a line
+        (§7.5.1(b); the listing asks for it, ``TYPE IN FREQ*2``).
+    tolerances : Tolerances
+        Convergence rules (:data:`DEFAULT_TOLERANCES` or :data:`LISTING_TOLERANCES`).
+    listing_stale_amplitude : bool
+        HLEM/HLFM: reproduce the listing's DISP with the linearization line's AMP.
+
+    Returns
+    -------
+    LinearizationResult
+    """
+    if method not in METHODS:
+        raise ParameterError(f"method: must be one of {', '.join(METHODS)} (got {method!r})")
+    system = apply_case(params, case)
+    terms = NonlinearTerms.from_params(system)
+    n = spectrum.frequencies_hz.size
+    w = spectrum.omega_rad_per_s
+    amp = spectrum.amplitudes_m()
+    notes = list(_NOTES[method])
+    if spectrum.is_reconstruction:
+        notes.insert(0, "input spectrum is a RECONSTRUCTION (LBSPC2.DAT was never published)")
+    lin_f: float | None = None
+
+    if method in ("SLEM", "SLFM"):
+        c, k, it, why = _sl_method(method, terms, spectrum, tolerances)
+        cc, kk = np.full(n, c), np.full(n, k)
+        iterations, reasons = np.full(n, it), (why,) * n
+    elif method in ("HLEM", "HLFM"):
+        j = _linearization_line(spectrum, terms, linearization_frequency_hz)
+        lin_f = float(spectrum.frequencies_hz[j])
+        c, k, it, why = _harmonic_iteration(method, terms, float(w[j]), float(amp[j]), tolerances)
+        cc, kk = np.full(n, c), np.full(n, k)
+        iterations, reasons = np.full(n, it), (why,) * n
+    else:
+        out = [
+            _harmonic_iteration(method, terms, float(w[j]), float(amp[j]), tolerances)
+            for j in range(n)
+        ]
+        cc = np.array([o[0] for o in out])
+        kk = np.array([o[1] for o in out])
+        iterations = np.array([o[2] for o in out])
+        reasons = tuple(o[3] for o in out)
+
+    acc, disp = linear_response(terms.mass_kg, np.where(np.isnan(cc), 0.0, cc), kk, spectrum)
+    acc = np.where(np.isnan(cc), 0.0, acc)
+    disp = np.where(np.isnan(cc), 0.0, disp)
+    if method in ("HLEM", "HLFM") and listing_stale_amplitude:
+        j = int(np.argmin(np.abs(spectrum.frequencies_hz - (lin_f or 0.0))))
+        stale = amp[j] / np.where(amp > 0.0, amp, np.inf)
+        disp = disp * np.where(amp > 0.0, stale, 0.0)
+        notes = [x for x in notes if "own AMP" not in x]
+        notes.append("listing's stale AMP reproduced in DISP (listing_stale_amplitude=True)")
+    return LinearizationResult(
+        method=method,
+        case=case_name(case),
+        spectrum_name=spectrum.name,
+        is_reconstruction=spectrum.is_reconstruction,
+        frequencies_hz=spectrum.frequencies_hz.copy(),
+        input_ms_acceleration=spectrum.ms_acceleration_m2_per_s4.copy(),
+        ms_acceleration=acc,
+        rms_displacement_m=disp,
+        equivalent_damping_N_s_per_m=cc,
+        equivalent_stiffness_N_per_m=kk,
+        linearization_frequency_hz=lin_f,
+        iterations=np.asarray(iterations, int),
+        exit_reason=tuple(reasons),
+        notes=tuple(notes),
+    )
+
+
+def linearize_all(
+    params: SystemParams,
+    spectrum: Spectrum,
+    case: str | Sequence[float] = "all",
+    methods: Sequence[str] = METHODS,
+    **options: Any,
+) -> dict[str, LinearizationResult]:
+    """:func:`linearize` for several methods; returns method → result (table row order)."""
+    return {m: linearize(params, spectrum, m, case, **options) for m in methods}
+
+
+def with_tolerances(tol: Tolerances, **changes: Any) -> Tolerances:
+    """A copy of ``tol`` with some fields changed."""
+    return replace(tol, **changes)
+
+
+__all__ = [
+    "CASES",
+    "DEFAULT_TOLERANCES",
+    "LISTING_TOLERANCES",
+    "METHODS",
+    "PROGRAMS",
+    "LinearizationResult",
+    "NonlinearTerms",
+    "Tolerances",
+    "apply_case",
+    "case_name",
+    "case_switches",
+    "energy_damping",
+    "energy_stiffness",
+    "force_damping",
+    "force_stiffness",
+    "gaussian_equivalent_damping",
+    "linear_response",
+    "linearize",
+    "linearize_all",
+    "with_tolerances",
+]
