@@ -7,4 +7,5 @@ chapters:
   - file: book/chapters/ch3_dampers
   - file: book/chapters/ch4_system
   - file: book/chapters/ch5_indices
+  - file: book/chapters/ch6_optimization
   - file: book/api

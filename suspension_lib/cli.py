@@ -222,6 +222,56 @@ def cmd_simulate_surface(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_optimize(args: argparse.Namespace) -> int:
+    import time
+
+    from .objectives import FACTOR_ORDER, DesignProblem, optimize_design
+
+    pset = _load_set(args.name, args.set)
+    variables = [v.strip() for v in args.vars.split(",") if v.strip()]
+    unknown = [v for v in variables if v not in FACTOR_ORDER]
+    if unknown or not variables:
+        _fail(
+            f"--vars: {unknown[0] if unknown else '(empty)'} is not a design factor; "
+            f"factors: {','.join(FACTOR_ORDER)}"
+        )
+    if args.max_nfev < 1:
+        _fail(f"--max-nfev: must be >= 1 (got {args.max_nfev})")
+    problem = DesignProblem(pset.system, args.domain, variables=variables)
+    bar = None
+    if _progress():
+        from tqdm import tqdm
+
+        bar = tqdm(
+            total=args.max_nfev, desc=f"optimize {args.domain}", unit="eval", file=sys.stderr
+        )
+        problem.on_evaluate = lambda n: bar.update(n - bar.n)
+    start = time.perf_counter()
+    try:
+        opt = optimize_design(problem, seed=args.seed, max_nfev=args.max_nfev)
+    finally:
+        if bar is not None:
+            bar.close()
+    out = {
+        "domain": args.domain,
+        "parameter_set": pset.name,
+        "factors": {k: opt.factors[k] for k in variables},
+        "objective_initial": opt.objective_initial,
+        "objective_final": opt.objective_final,
+        "nfev": opt.nfev,
+        "seconds": time.perf_counter() - start,
+        "max_travel_m": float(opt.parts.get("max_travel_m", float("nan"))),
+        "feasible": opt.feasible,
+        "improved_by_random_search": opt.improved_by_random_search,
+    }
+    if args.json:
+        print(json.dumps(out))
+    else:
+        for key, value in out.items():
+            print(f"{key}: {json.dumps(value) if isinstance(value, dict) else value}")
+    return 0
+
+
 def _emit(out: dict[str, Any], as_json: bool) -> None:
     if as_json:
         print(json.dumps(out))
@@ -265,9 +315,25 @@ def _register_more(sub: Any) -> None:
     p_su.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
     p_su.set_defaults(func=cmd_simulate_surface)
 
+    p_opt = sub.add_parser("optimize", help="optimize the design factors (chapter 6)")
+    p_opt.add_argument("domain", choices=("frequency", "time"))
+    p_opt.add_argument("name", help="bundled set name or YAML file")
+    p_opt.add_argument("--vars", default="k,V0,Fseal,T,Thyd", help="factors to vary (comma list)")
+    p_opt.add_argument("--seed", type=int, default=0, help="seed of the random search")
+    p_opt.add_argument("--max-nfev", type=int, default=1500, help="evaluation budget")
+    p_opt.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="override (SI)"
+    )
+    p_opt.add_argument("--json", action="store_true", help="print JSON")
+    p_opt.set_defaults(func=cmd_optimize)
+
     from . import sweep_commands
 
     sweep_commands.add_parser(sub)
+
+    from .stochastic import commands as stochastic_commands
+
+    stochastic_commands.add_parser(sub)
 
     try:
         from .dampers import commands as damper_commands

@@ -92,6 +92,8 @@ class FrequencyIndexResult:
         D and the listing's factor 100.
     converged : bool
         Every run met the steady-state tolerance.
+    max_abs_relative_displacement_m : float
+        Largest ``|z|`` over the steady-state periods of all the cases, m (the travel used).
     seconds : float
         Engine time, s.
     stick : str
@@ -106,6 +108,7 @@ class FrequencyIndexResult:
     tr_high: np.ndarray
     stuck_fundamental: np.ndarray
     index: np.ndarray
+    max_abs_relative_displacement_m: float
     objective: float
     weight_D: float
     weight_factor: float
@@ -170,6 +173,7 @@ def frequency_index(
         tr_high=tr[n:].copy(),
         stuck_fundamental=out[:n, engine.OUT_STUCK] > 0.5,
         index=index,
+        max_abs_relative_displacement_m=float(np.max(out[:, engine.OUT_MAX_Z])),
         objective=_trapezoid(index, float(spec["objective_trapezoid_step"]["value"])),
         weight_D=d,
         weight_factor=w,

@@ -303,8 +303,9 @@ def seek(
     """Hooke-Jeeves, then a random search around the optimum, restarting when it finds better.
 
     The steps are fractions of the estimated range ``rmax - rmin`` (OPTF's F and G); the
-    random box has the half-width of that range. Not hard bounds: as the thesis's optima show
-    (factors far outside [0.5, 1.5]), RMIN/RMAX only scale the search.
+    random box has the half-width of that range. As in :func:`hooke_jeeves`, a feasible
+    optimum is only replaced by a feasible random point. RMIN/RMAX are not hard bounds (the
+    thesis's optima lie far outside [0.5, 1.5]): they only scale the search.
     """
     lo = np.asarray(rmin, dtype=float)
     hi = np.asarray(rmax, dtype=float)
@@ -322,9 +323,21 @@ def seek(
     )
     total += result.nfev
     improved = False
+
+    def probe_target(x: np.ndarray) -> float:
+        # Like the pattern search: once feasible, a violating random point counts as worse.
+        if constraints and is_feasible(result.x, constraints) and not is_feasible(x, constraints):
+            return np.inf
+        return target(x)
+
     for restart in range(max_restarts + 1):
         probe = random_search(
-            target, result.x, 0.5 * span, n_shots=n_shots, n_tests=n_tests, seed=seed + restart
+            probe_target,
+            result.x,
+            0.5 * span,
+            n_shots=n_shots,
+            n_tests=n_tests,
+            seed=seed + restart,
         )
         total += probe.nfev
         if not probe.fun < result.fun or restart == max_restarts:

@@ -155,11 +155,27 @@ def execute_chapter(
     nb = nbformat.read(output, as_version=4)
     nb.metadata.pop("papermill", None)  # timings and absolute paths: not reproducible
     nb.metadata[METADATA_KEY] = {"chapter": chapter.key, "source_sha256": source_digest(chapter)}
-    for cell in nb.cells:
+    for index, cell in enumerate(nb.cells):
         cell.metadata.pop("papermill", None)
         cell.metadata.pop("execution", None)
+        if "injected-parameters" in cell.metadata.get("tags", []):
+            cell["id"] = f"injected-parameters-{index}"  # papermill's id is random
+        if cell.cell_type == "code":
+            cell.outputs = [o for o in cell.outputs if not _is_object_repr(o)]
     nbformat.write(nb, output)
     return output
+
+
+def _is_object_repr(output: Any) -> bool:
+    """An ``execute_result`` that only shows an object's address (``<matplotlib... at 0x..>``):
+    noise on the page and a needless difference between two executions."""
+    if output.get("output_type") != "execute_result":
+        return False
+    data = output.get("data", {})
+    text = "".join(data.get("text/plain", ""))
+    if set(data) != {"text/plain"}:
+        return False
+    return (text.lstrip("[").startswith("<") and " at 0x" in text) or text.startswith("Text(")
 
 
 def build_book(execute: bool = True, quiet: bool = False, progress: bool = False) -> Path:
