@@ -8,4 +8,5 @@ chapters:
   - file: book/chapters/ch4_system
   - file: book/chapters/ch5_indices
   - file: book/chapters/ch6_optimization
+  - file: book/chapters/ch7_stochastic
   - file: book/api

@@ -130,9 +130,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         ),
     )
     p.add_argument("name", metavar="NAME|FILE", help="bundled set name or YAML file")
-    p.add_argument(
-        "--spectrum", required=True, metavar="white|field|PATH", help="input spectrum"
-    )
+    p.add_argument("--spectrum", required=True, metavar="white|field|PATH", help="input spectrum")
     p.add_argument("--method", default="all", metavar="|".join(METHOD_CHOICES))
     p.add_argument("--case", default="all", metavar="|".join(CASE_CHOICES))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override (SI)")

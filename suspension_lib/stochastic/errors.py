@@ -1,6 +1,6 @@
 """Error measures of Tables 7.1 and 7.2 and the comparison of method rankings.
 
-The linearization programs (Appendix III) compare their spectra with SM50's line by line:
+The linearization programs (Appendix III) compare their spectra with SM50's line by line::
 
     E2M  = Σ_i |SO_true,i − SO_lin,i| / 40        (mean absolute error, ms acceleration)
     E2MD = Σ_i |Z_true,i − Z_lin,i| / 40          (mean absolute error, rms displacement)

@@ -2,7 +2,7 @@
 
 Each method replaces the nonlinear suspension (Coulomb seal friction, quadratic damping, the
 isothermal air spring) by a linear spring-damper ``(k_eq, c_eq)`` and then obtains the
-response spectra of the equivalent linear system directly (§7.5):
+response spectra of the equivalent linear system directly (§7.5)::
 
     S_a(ω) = |H_a(jω)|² S_i(ω),          |H_a|² = (k² + c²ω²) / D,          (7.1)
     S_z(ω) = |H_r(jω)/ω²|² S_i(ω),       |H_r|² = (mω²)² / D,               (7.2)

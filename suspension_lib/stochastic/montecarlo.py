@@ -80,6 +80,16 @@ def band_edges_hz(frequencies_hz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     The first and last bands are symmetric about their line. A single line gets the band
     ``[f/2, 3f/2)``.
+
+    Parameters
+    ----------
+    frequencies_hz : ndarray
+        Line frequencies, strictly increasing, Hz.
+
+    Returns
+    -------
+    lower, upper : ndarray
+        Band edges, Hz (a band is ``[lower, upper)``).
     """
     f = np.asarray(frequencies_hz, float)
     if f.size == 1:
@@ -108,7 +118,8 @@ class RandomBase:
         """Base acceleration ``ÿ(t)``, m/s² (for plots and checks; the integrator has its own)."""
         t = np.asarray(t_s, float)[..., None]
         return np.sum(
-            self.acceleration_amplitudes_m_per_s2 * np.cos(self.omega_rad_per_s * t + self.phases_rad),
+            self.acceleration_amplitudes_m_per_s2
+            * np.cos(self.omega_rad_per_s * t + self.phases_rad),
             axis=-1,
         )
 
@@ -238,6 +249,15 @@ def line_mean_squares(
 ) -> tuple[np.ndarray, float]:
     """Mean square of a record in each line's band (Hann periodogram, see module docstring).
 
+    Parameters
+    ----------
+    signal : ndarray
+        Uniformly sampled record.
+    step_s : float
+        Sample interval, s.
+    frequencies_hz : ndarray
+        Line frequencies; the bands are :func:`band_edges_hz`.
+
     Returns
     -------
     per_line : ndarray
@@ -248,7 +268,10 @@ def line_mean_squares(
     from scipy.signal import periodogram
 
     f, psd = periodogram(
-        np.asarray(signal, float), fs=1.0 / step_s, window="hann", detrend="constant",
+        np.asarray(signal, float),
+        fs=1.0 / step_s,
+        window="hann",
+        detrend="constant",
         scaling="density",
     )
     df = f[1] - f[0]
@@ -371,7 +394,15 @@ class MonteCarloResult:
         return f"Monte Carlo ({self.n_seeds} seeds, {self.case}, {spec})"
 
     def plot(self, axes: Any = None, **kwargs: Any) -> Any:
-        """Mean ms acceleration and rms displacement per line with their 95 % intervals."""
+        """Mean ms acceleration and rms displacement per line with their 95 % intervals.
+
+        Parameters
+        ----------
+        axes : pair of Axes, optional
+            Where to draw (ms acceleration, rms displacement in mm); new ones if ``None``.
+        **kwargs
+            Passed to ``Axes.errorbar``.
+        """
         from .. import plotting
 
         if axes is None:
@@ -379,10 +410,17 @@ class MonteCarloResult:
         kwargs.setdefault("label", f"Monte Carlo, mean ± 95 % CI ({self.n_seeds} seeds)")
         kwargs.setdefault("color", "tab:red")
         f = self.frequencies_hz
-        axes[0].errorbar(f, self.ms_acceleration, yerr=self.ms_acceleration_ci, fmt=".",
-                         capsize=2, **kwargs)
-        axes[1].errorbar(f, self.rms_displacement_m * 1e3, yerr=self.rms_displacement_ci_m * 1e3,
-                         fmt=".", capsize=2, **kwargs)
+        axes[0].errorbar(
+            f, self.ms_acceleration, yerr=self.ms_acceleration_ci, fmt=".", capsize=2, **kwargs
+        )
+        axes[1].errorbar(
+            f,
+            self.rms_displacement_m * 1e3,
+            yerr=self.rms_displacement_ci_m * 1e3,
+            fmt=".",
+            capsize=2,
+            **kwargs,
+        )
         return axes
 
 

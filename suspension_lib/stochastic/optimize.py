@@ -46,11 +46,12 @@ default (tight) tolerances, field spectrum (the **reconstruction**).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from ..objectives import FACTOR_ORDER, DesignProblem
 from ..params import ParameterError, SystemParams
@@ -71,9 +72,7 @@ STROKE_PEAK_FACTOR = 3.0
 """Peak factor of the stroke constraint (3σ of the relative displacement)."""
 
 
-def stochastic_index(
-    result: LinearizationResult, weight_D: float = 0.0
-) -> dict[str, float]:
+def stochastic_index(result: LinearizationResult, weight_D: float = 0.0) -> dict[str, float]:
     """I_r of eq. 7.3 from a linearization's response spectra.
 
     Parameters
@@ -132,10 +131,21 @@ def stochastic_objective(
     spec = load(spectrum) if isinstance(spectrum, str) else spectrum
     out = stochastic_index(linearize(system, spec, method, "all"), weight_D)
     column = system.air_volume_m3 / system.air_area_m2 if system.air_area_m2 > 0 else math.inf
-    out["stroke_margin_m"] = min(system.max_travel_m, column) - STROKE_PEAK_FACTOR * out[
-        "rms_displacement_m"
-    ]
+    out["stroke_margin_m"] = (
+        min(system.max_travel_m, column) - STROKE_PEAK_FACTOR * out["rms_displacement_m"]
+    )
     return out
+
+
+def balanced_weight(
+    system: SystemParams, spectrum: Spectrum | str = "field", method: str = "DHLFM"
+) -> float:
+    """The D that gives both terms of eq. 7.3 the same size for ``system``: E[ẍ²]/E[z²], s⁻⁴.
+
+    A sensitivity alternative to the printed D = 1 (see the module docstring).
+    """
+    parts = stochastic_objective(system, spectrum, 0.0, method)
+    return parts["ms_acceleration"] / parts["ms_displacement"]
 
 
 @dataclass
@@ -271,8 +281,9 @@ class StochasticOptimum:
     @property
     def peak_reduction_percent(self) -> float:
         """Reduction of the peak line of the ms acceleration spectrum, % (Fig. 7.15)."""
-        return 100.0 * (1.0 - self.optimal["peak_ms_acceleration"]
-                        / self.existing["peak_ms_acceleration"])
+        return 100.0 * (
+            1.0 - self.optimal["peak_ms_acceleration"] / self.existing["peak_ms_acceleration"]
+        )
 
     @property
     def ms_reduction_percent(self) -> float:
@@ -352,11 +363,16 @@ def optimize(
     )
 
 
-def thesis_ratios(table: Mapping[str, Any] | Any) -> dict[str, float]:
-    """optimal/existing per parameter of ``thesis.load_table("7.3")`` or ``("7.4")``."""
+def thesis_ratios(table: pd.DataFrame) -> dict[str, float]:
+    """optimal/existing per parameter of ``thesis.load_table("7.3")`` or ``("7.4")``.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Columns ``parameter``, ``existing``, ``optimal``.
+    """
     return {
-        str(r["parameter"]): float(r["optimal"]) / float(r["existing"])
-        for _, r in table.iterrows()
+        str(r["parameter"]): float(r["optimal"]) / float(r["existing"]) for _, r in table.iterrows()
     }
 
 
@@ -369,6 +385,7 @@ def same_direction(ours: float, thesis: float, rtol: float = 1e-3) -> bool:
 
 __all__ = [
     "STOCHASTIC_FACTORS",
+    "balanced_weight",
     "STROKE_PEAK_FACTOR",
     "ZMAX_FRACTION",
     "StochasticOptimum",

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .linearization import CASES, METHODS
 from .errors import QUANTITIES
+from .linearization import CASES, METHODS
 
 
 def side_by_side(ours: pd.DataFrame, thesis: pd.DataFrame) -> pd.DataFrame:
@@ -35,12 +35,14 @@ def side_by_side(ours: pd.DataFrame, thesis: pd.DataFrame) -> pd.DataFrame:
         how="outer",
     )
     merged["ratio"] = merged["ours"] / merged["thesis"]
-    order = {(m, c, q): i for i, (m, c, q) in enumerate(
-        (m, c, q) for m in METHODS for c in CASES for q in QUANTITIES
-    )}
-    merged["_o"] = [order.get(k, len(order)) for k in zip(
-        merged["method"], merged["case"], merged["quantity"], strict=True
-    )]
+    order = {
+        (m, c, q): i
+        for i, (m, c, q) in enumerate((m, c, q) for m in METHODS for c in CASES for q in QUANTITIES)
+    }
+    merged["_o"] = [
+        order.get(k, len(order))
+        for k in zip(merged["method"], merged["case"], merged["quantity"], strict=True)
+    ]
     return merged.sort_values("_o").drop(columns="_o").reset_index(drop=True)
 
 

@@ -182,7 +182,7 @@ class Spectrum:
         path : str or Path
             Target file.
         header : str
-            Comment text written first (each line prefixed by ``# ``).
+            Comment text written first (each line prefixed by ``#`` and a space).
         """
         path = Path(path)
         lines = [f"# {line}".rstrip() for line in header.strip().splitlines()] if header else []

@@ -1,0 +1,134 @@
+"""Chapter 7 beyond the thesis: the Monte Carlo check and the stochastic objective.
+
+References are closed forms of linear random vibration (|H|²·S per line, eqs. 7.1/7.2,
+written out here independently), not outputs of the code under test.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from suspension_lib.params import ParameterError, ParameterSet
+from suspension_lib.stochastic import montecarlo, optimize, spectra
+
+C_LIN = 180.0  # N·s/m
+
+
+@pytest.fixture(scope="module")
+def linear():
+    """The stochastic set with friction, quadratic damping and air spring off, laminar on."""
+    return ParameterSet.load("stochastic").system.replace(
+        seal_friction_N=0.0,
+        quadratic_damping_compression_kg_per_m=0.0,
+        quadratic_damping_extension_kg_per_m=0.0,
+        air_area_m2=0.0,
+        laminar_damping_N_s_per_m=C_LIN,
+    )
+
+
+def exact(m, c, k, f_hz, s):
+    w = 2 * np.pi * f_hz
+    den = (k - m * w**2) ** 2 + (c * w) ** 2
+    return (k**2 + (c * w) ** 2) / den * s, m**2 / den * s
+
+
+def small_spectrum():
+    return spectra.field_reconstruction().scaled(1.0, "field")
+
+
+def test_linear_exact_lines_give_h2_s(linear):
+    """Exact line frequencies, random phases: every seed gives |H_a|²·S_i exactly."""
+    spec = small_spectrum()
+    r = montecarlo.monte_carlo(linear, spec, "all", n_seeds=2, duration_s=20.0, transient_s=6.0)
+    acc, ms_z = exact(
+        linear.mass_kg,
+        C_LIN,
+        linear.spring_rate_N_per_m,
+        spec.frequencies_hz,
+        spec.ms_acceleration_m2_per_s4,
+    )
+    np.testing.assert_allclose(r.ms_acceleration, acc, rtol=1e-4)
+    np.testing.assert_allclose(r.rms_displacement_m, np.sqrt(ms_z), rtol=1e-4)
+    np.testing.assert_allclose(r.input_ms_samples[0], spec.ms_acceleration_m2_per_s4, rtol=1e-9)
+
+
+def test_linear_random_input_within_confidence_interval(linear):
+    """Jittered sub-lines (a non-periodic random input): the MC mean of the total ms
+    acceleration and the line spectrum agree with the exact expectation within the CI."""
+    spec = small_spectrum()
+    r = montecarlo.monte_carlo(
+        linear,
+        spec,
+        "all",
+        n_seeds=8,
+        duration_s=20.0,
+        transient_s=4.0,
+        subdivisions=4,
+        jitter=True,
+        seed=3,
+    )
+    # the expectation: band-averaged |H|² (exact integral over each uniform sub-band)
+    lo, hi = montecarlo.band_edges_hz(spec.frequencies_hz)
+    f = np.linspace(lo, hi, 2001)  # (points, lines)
+    ha, hz = exact(linear.mass_kg, C_LIN, linear.spring_rate_N_per_m, f, 1.0)
+    exp_acc = np.trapezoid(ha, f, axis=0) / (hi - lo) * spec.ms_acceleration_m2_per_s4
+    mean, half = r.total_ms_acceleration
+    assert abs(mean - exp_acc.sum()) <= half
+    inside = np.abs(r.ms_acceleration - exp_acc) <= r.ms_acceleration_ci
+    assert inside.mean() >= 0.8  # 95 % intervals: a few lines may fall outside
+    lib_acc, _ = montecarlo.expected_linear_response(
+        linear.mass_kg, C_LIN, linear.spring_rate_N_per_m, spec, 4, True
+    )
+    np.testing.assert_allclose(lib_acc, exp_acc, rtol=1e-5)
+
+
+def test_same_seed_same_result():
+    p = ParameterSet.load("stochastic").system
+    spec = small_spectrum()
+    a = montecarlo.monte_carlo(p, spec, "all", n_seeds=2, duration_s=4.0, transient_s=1.0, seed=7)
+    b = montecarlo.monte_carlo(p, spec, "all", n_seeds=2, duration_s=4.0, transient_s=1.0, seed=7)
+    c = montecarlo.monte_carlo(p, spec, "all", n_seeds=2, duration_s=4.0, transient_s=1.0, seed=8)
+    np.testing.assert_array_equal(a.ms_acceleration_samples, b.ms_acceleration_samples)
+    assert not np.array_equal(a.ms_acceleration_samples, c.ms_acceleration_samples)
+
+
+def test_bad_monte_carlo_input():
+    p = ParameterSet.load("stochastic").system
+    with pytest.raises(ParameterError, match="n_seeds"):
+        montecarlo.monte_carlo(p, small_spectrum(), n_seeds=0)
+    with pytest.raises(ParameterError, match="duration_s"):
+        montecarlo.monte_carlo(p, small_spectrum(), n_seeds=1, duration_s=-1.0)
+
+
+def test_stochastic_objective_of_linear_system_is_closed_form_sum(linear):
+    spec = spectra.load("field")
+    acc, ms_z = exact(
+        linear.mass_kg,
+        C_LIN,
+        linear.spring_rate_N_per_m,
+        spec.frequencies_hz,
+        spec.ms_acceleration_m2_per_s4,
+    )
+    for weight in (0.0, 1.0, 1e4):
+        out = optimize.stochastic_objective(linear, spec, weight_D=weight)
+        assert out["objective"] == pytest.approx(acc.sum() + weight * ms_z.sum(), rel=1e-9)
+    assert out["peak_ms_acceleration"] == pytest.approx(acc.max(), rel=1e-9)
+
+
+def test_stochastic_problem_factors(linear):
+    p = ParameterSet.load("stochastic").system
+    prob = optimize.StochasticProblem(p, variables=optimize.TABLE_7_4_VARIABLES, weight_D=1.0)
+    s = prob.system([1.0, 0.5, 1.0, 1.0, 2.0])
+    assert s.air_volume_m3 == pytest.approx(0.5 * p.air_volume_m3)
+    # P0 = MRT/V0 doubles independently of V0
+    assert s.air_gas_constant_J / s.air_volume_m3 == pytest.approx(
+        2.0 * p.air_gas_constant_J / p.air_volume_m3
+    )
+    two = optimize.StochasticProblem(p, variables=optimize.TABLE_7_3_VARIABLES)
+    assert two.system([1.0, 0.5]).air_gas_constant_J == p.air_gas_constant_J  # MRT fixed
+    assert prob.objective([1.0] * 5) == pytest.approx(
+        optimize.stochastic_objective(p, "field", 1.0)["objective"]
+    )
+    with pytest.raises(ParameterError, match="not a design factor"):
+        optimize.StochasticProblem(p, variables=("X",))
