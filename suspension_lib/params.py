@@ -32,7 +32,7 @@ from __future__ import annotations
 import ast
 import math
 import operator
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -107,6 +107,25 @@ def _check_number(key: str, value: Any) -> float:
     return value
 
 
+def check_keys(
+    mapping: Mapping[str, Any], keys: Sequence[str] | Mapping[str, Any], complete: bool = True
+) -> None:
+    """Refuse unknown keys (and, with ``complete``, missing ones), naming the first.
+
+    Raises
+    ------
+    ParameterError
+        ``"<key>: unknown parameter key; valid keys: ..."`` or
+        ``"<key>: missing parameter key (every key is required)"``.
+    """
+    unknown = sorted(set(mapping) - set(keys))
+    if unknown:
+        raise ParameterError(f"{unknown[0]}: unknown parameter key; valid keys: {', '.join(keys)}")
+    missing = [k for k in keys if k not in mapping] if complete else []
+    if missing:
+        raise ParameterError(f"{missing[0]}: missing parameter key (every key is required)")
+
+
 def parse_number(key: str, text: str) -> float:
     """Parse a command-line value for ``key``; raise :class:`ParameterError` if not a number."""
     try:
@@ -166,23 +185,12 @@ class SystemParams:
             On an unknown key, a missing key, a non-numeric or non-finite value, or a
             value that breaks its rule. The message names the key.
         """
-        unknown = sorted(set(mapping) - set(SYSTEM_KEYS))
-        if unknown:
-            raise ParameterError(
-                f"{unknown[0]}: unknown parameter key; valid keys: {', '.join(SYSTEM_KEYS)}"
-            )
-        missing = [k for k in SYSTEM_KEYS if k not in mapping]
-        if missing:
-            raise ParameterError(f"{missing[0]}: missing parameter key (every key is required)")
+        check_keys(mapping, SYSTEM_KEYS)
         return cls(**{k: mapping[k] for k in SYSTEM_KEYS})
 
     def replace(self, **changes: float) -> SystemParams:
         """Return a validated copy with some values changed (keys as in :data:`SYSTEM_KEYS`)."""
-        unknown = sorted(set(changes) - set(SYSTEM_KEYS))
-        if unknown:
-            raise ParameterError(
-                f"{unknown[0]}: unknown parameter key; valid keys: {', '.join(SYSTEM_KEYS)}"
-            )
+        check_keys(changes, SYSTEM_KEYS, complete=False)
         return replace(self, **changes)
 
     def as_dict(self) -> dict[str, float]:
@@ -547,8 +555,17 @@ def load(name_or_path: str | Path) -> ParameterSet:
     return ParameterSet.load(name_or_path)
 
 
-def parse_assignments(items: list[str] | tuple[str, ...]) -> dict[str, float]:
+def parse_assignments(
+    items: list[str] | tuple[str, ...], keys: Sequence[str] | Mapping[str, Any] = SYSTEM_KEYS
+) -> dict[str, float]:
     """Parse ``KEY=VALUE`` strings (the CLI's ``--set``) into SI values.
+
+    Parameters
+    ----------
+    items : list of str
+        ``KEY=VALUE`` strings.
+    keys : sequence or mapping of str
+        The valid keys (:data:`SYSTEM_KEYS` by default; the damper sets pass theirs).
 
     Raises
     ------
@@ -561,10 +578,7 @@ def parse_assignments(items: list[str] | tuple[str, ...]) -> dict[str, float]:
         key = key.strip()
         if not sep or not key:
             raise ParameterError(f"{item}: --set needs KEY=VALUE")
-        if key not in SYSTEM_KEYS:
-            raise ParameterError(
-                f"{key}: unknown parameter key; valid keys: {', '.join(SYSTEM_KEYS)}"
-            )
+        check_keys({key: None}, keys, complete=False)
         out[key] = parse_number(key, text.strip())
     return out
 

@@ -24,7 +24,13 @@ from typing import Any, ClassVar, Self
 
 import yaml
 
-from ..params import PROVENANCE_KINDS, ParameterError, Provenance, parse_number
+from ..params import (
+    PROVENANCE_KINDS,
+    ParameterError,
+    Provenance,
+    check_keys,
+    parse_assignments,
+)
 from ..paths import data_dir
 
 __all__ = [
@@ -112,14 +118,7 @@ class DamperParams:
             the key.
         """
         keys = cls.keys()
-        unknown = sorted(set(mapping) - set(keys))
-        if unknown:
-            raise ParameterError(
-                f"{unknown[0]}: unknown parameter key; valid keys: {', '.join(keys)}"
-            )
-        missing = [k for k in keys if k not in mapping]
-        if missing:
-            raise ParameterError(f"{missing[0]}: missing parameter key (every key is required)")
+        check_keys(mapping, keys)
         return cls(**{k: mapping[k] for k in keys})
 
     @classmethod
@@ -134,11 +133,7 @@ class DamperParams:
 
     def replace(self, **changes: float) -> Self:
         """A validated copy with some values changed."""
-        unknown = sorted(set(changes) - set(self.keys()))
-        if unknown:
-            raise ParameterError(
-                f"{unknown[0]}: unknown parameter key; valid keys: {', '.join(self.keys())}"
-            )
+        check_keys(changes, self.keys(), complete=False)
         return replace(self, **changes)  # type: ignore[type-var]
 
     def as_dict(self) -> dict[str, float]:
@@ -147,17 +142,7 @@ class DamperParams:
 
     def parse_assignments(self, items: list[str] | tuple[str, ...]) -> dict[str, float]:
         """Parse ``KEY=VALUE`` strings (the CLI's ``--set``) into SI values for this class."""
-        out: dict[str, float] = {}
-        keys = self.keys()
-        for item in items:
-            key, sep, text = item.partition("=")
-            key = key.strip()
-            if not sep or not key:
-                raise ParameterError(f"{item}: --set needs KEY=VALUE")
-            if key not in keys:
-                raise ParameterError(f"{key}: unknown parameter key; valid keys: {', '.join(keys)}")
-            out[key] = parse_number(key, text.strip())
-        return out
+        return parse_assignments(items, self.keys())
 
 
 @dataclass(frozen=True)
