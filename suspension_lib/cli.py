@@ -264,11 +264,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         "feasible": opt.feasible,
         "improved_by_random_search": opt.improved_by_random_search,
     }
-    if args.json:
-        print(json.dumps(out))
-    else:
-        for key, value in out.items():
-            print(f"{key}: {json.dumps(value) if isinstance(value, dict) else value}")
+    _emit(out, args.json)
     return 0
 
 
@@ -277,7 +273,7 @@ def _emit(out: dict[str, Any], as_json: bool) -> None:
         print(json.dumps(out))
         return
     for key, value in out.items():
-        if isinstance(value, list):
+        if isinstance(value, list | dict):
             value = json.dumps(value)
         elif isinstance(value, float):
             value = f"{value:.6g}"

@@ -535,19 +535,29 @@ def list_sets() -> list[str]:
     return sorted(p.stem for p in params_dir().glob("*.yaml"))
 
 
-def resolve_set_path(name_or_path: str | Path) -> Path:
-    """Path of a bundled set name or of an existing YAML file."""
+def resolve_yaml_path(name_or_path: str | Path, folder: Path, what: str = "parameter set") -> Path:
+    """Path of a bundled YAML set (``folder/<name>.yaml``) or of an existing YAML file.
+
+    Raises
+    ------
+    ParameterError
+        ``"<name>: unknown <what>; bundled sets: ..."`` or ``"<path>: parameter file not found"``.
+    """
     candidate = Path(name_or_path)
     if candidate.suffix in (".yaml", ".yml") or candidate.exists():
         if not candidate.is_file():
             raise ParameterError(f"{name_or_path}: parameter file not found")
         return candidate
-    path = params_dir() / f"{name_or_path}.yaml"
+    path = folder / f"{name_or_path}.yaml"
     if not path.is_file():
-        raise ParameterError(
-            f"{name_or_path}: unknown parameter set; bundled sets: {', '.join(list_sets())}"
-        )
+        bundled = ", ".join(sorted(p.stem for p in folder.glob("*.yaml")))
+        raise ParameterError(f"{name_or_path}: unknown {what}; bundled sets: {bundled}")
     return path
+
+
+def resolve_set_path(name_or_path: str | Path) -> Path:
+    """Path of a bundled system set name or of an existing YAML file."""
+    return resolve_yaml_path(name_or_path, params_dir())
 
 
 def load(name_or_path: str | Path) -> ParameterSet:

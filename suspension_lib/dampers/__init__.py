@@ -30,6 +30,7 @@ from ..params import (
     Provenance,
     check_keys,
     parse_assignments,
+    resolve_yaml_path,
 )
 from ..paths import data_dir
 
@@ -190,18 +191,7 @@ def resolve_damper_path(name_or_path: str | Path) -> Path:
     ParameterError
         If neither exists.
     """
-    candidate = Path(name_or_path)
-    if candidate.suffix in (".yaml", ".yml") or candidate.exists():
-        if not candidate.is_file():
-            raise ParameterError(f"{name_or_path}: parameter file not found")
-        return candidate
-    path = dampers_dir() / f"{name_or_path}.yaml"
-    if not path.is_file():
-        raise ParameterError(
-            f"{name_or_path}: unknown damper parameter set; "
-            f"bundled: {', '.join(list_damper_sets())}"
-        )
-    return path
+    return resolve_yaml_path(name_or_path, dampers_dir(), "damper parameter set")
 
 
 def load_damper_set(name_or_path: str | Path, cls: type) -> DamperParameterSet:

@@ -580,24 +580,33 @@ class LinearizationResult:
         **kwargs
             Passed to ``Axes.plot`` for the method's curves.
         """
-        from .. import plotting
-
-        if axes is None:
-            _, axes = plotting.figure(ncols=2)
         kwargs.setdefault("label", self.method)
         kwargs.setdefault("marker", ".")
-        axes[0].plot(self.frequencies_hz, self.ms_acceleration, **kwargs)
-        axes[1].plot(self.frequencies_hz, self.rms_displacement_m * 1e3, **kwargs)
+        axes = plot_response_spectra(self, axes, **kwargs)
         if truth is not None:
-            style = {"color": "black", "linewidth": 1.2, "label": "true (SM50)"}
-            axes[0].plot(truth.frequencies_hz, truth.ms_acceleration, **style)
-            axes[1].plot(truth.frequencies_hz, truth.rms_displacement_m * 1e3, **style)
-        spec = self.spectrum_name + (" (reconstruction)" if self.is_reconstruction else "")
-        plotting.label(axes[0], "frequency f [Hz]", "ms acceleration [(m/s²)²]", spec)
-        plotting.label(axes[1], "frequency f [Hz]", "rms relative displacement [mm]", self.case)
-        for ax in axes:
-            ax.legend()
+            plot_response_spectra(truth, axes, color="black", linewidth=1.2, label="true (SM50)")
         return axes
+
+
+def plot_response_spectra(result: Any, axes: Any = None, **kwargs: Any) -> Any:
+    """Draw a result's ms acceleration and rms displacement spectra on two panels.
+
+    ``result`` has ``frequencies_hz``, ``ms_acceleration``, ``rms_displacement_m``,
+    ``spectrum_name``, ``is_reconstruction`` and ``case`` (a linearization or the true
+    response); ``kwargs`` go to ``Axes.plot``.
+    """
+    from .. import plotting
+
+    if axes is None:
+        _, axes = plotting.figure(ncols=2)
+    axes[0].plot(result.frequencies_hz, result.ms_acceleration, **kwargs)
+    axes[1].plot(result.frequencies_hz, result.rms_displacement_m * 1e3, **kwargs)
+    spec = result.spectrum_name + (" (reconstruction)" if result.is_reconstruction else "")
+    plotting.label(axes[0], "frequency f [Hz]", "ms acceleration [(m/s²)²]", spec)
+    plotting.label(axes[1], "frequency f [Hz]", "rms relative displacement [mm]", result.case)
+    for ax in axes:
+        ax.legend()
+    return axes
 
 
 # --- pattern search of SHL50/SL50 -------------------------------------------------------

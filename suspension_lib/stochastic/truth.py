@@ -46,7 +46,7 @@ from typing import Any
 import numpy as np
 
 from ..params import SystemParams
-from .linearization import apply_case, case_name
+from .linearization import apply_case, case_name, plot_response_spectra
 from .spectra import Spectrum
 
 SM50_TRANSIENT_S = 5.0
@@ -113,20 +113,9 @@ class TrueResponse:
 
     def plot(self, axes: Any = None, **kwargs: Any) -> Any:
         """Plot the ms acceleration and rms displacement spectra (two panels)."""
-        from .. import plotting
-
-        if axes is None:
-            _, axes = plotting.figure(ncols=2)
         kwargs.setdefault("label", "true (SM50)")
         kwargs.setdefault("color", "black")
-        axes[0].plot(self.frequencies_hz, self.ms_acceleration, **kwargs)
-        axes[1].plot(self.frequencies_hz, self.rms_displacement_m * 1e3, **kwargs)
-        spec = self.spectrum_name + (" (reconstruction)" if self.is_reconstruction else "")
-        plotting.label(axes[0], "frequency f [Hz]", "ms acceleration [(m/s²)²]", spec)
-        plotting.label(axes[1], "frequency f [Hz]", "rms relative displacement [mm]", self.case)
-        for ax in axes:
-            ax.legend()
-        return axes
+        return plot_response_spectra(self, axes, **kwargs)
 
 
 def true_response(
