@@ -250,6 +250,10 @@ class Claim:
         How it was measured, or why it is not reproducible.
     source : str
         Where the thesis states it (table, figure, section).
+    beyond_thesis : bool
+        The row goes beyond the thesis: it compares a model the thesis does not have with an
+        experiment (``thesis`` then holds the measured value), or it reports a new result with
+        no thesis value. Counted apart from the thesis's predictions, never as a reproduction.
 
     Examples
     --------
@@ -277,6 +281,7 @@ class Claim:
     reason: str = ""
     source: str = ""
     precision: float | None = None
+    beyond_thesis: bool = False
     verdict: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
@@ -334,8 +339,10 @@ def is_independent(claim: Claim) -> bool:
     True
     >>> is_independent(Claim("a", "a", 1.0, 1.0, kind="fitted"))
     False
+    >>> is_independent(Claim("a", "a", 1.0, 1.0, beyond_thesis=True))
+    False
     """
-    return claim.kind == PREDICTION and not claim.degenerate
+    return claim.kind == PREDICTION and not claim.degenerate and not claim.beyond_thesis
 
 
 def verdict(claim: Claim) -> str:
@@ -527,24 +534,36 @@ def _deviation(claim: Claim) -> str:
 
 
 def _kind_label(claim: Claim) -> str:
-    return claim.kind + (", degenerate" if claim.degenerate else "")
+    return (
+        claim.kind
+        + (", degenerate" if claim.degenerate else "")
+        + (", beyond the thesis" if claim.beyond_thesis else "")
+    )
 
 
 def counts(claims: Iterable[Claim]) -> dict[str, dict[str, int]]:
-    """Counts of verdicts: ``{"independent": {...}, "other": {...}}`` and one per kind.
+    """Counts of verdicts per group and per kind.
+
+    Groups: ``"independent"`` (:func:`is_independent`), ``"beyond"`` (rows beyond the thesis),
+    ``"other"`` (the rest); then one entry per kind and ``"degenerate"``.
 
     Examples
     --------
     >>> from suspension_lib.reproduction.scorecard import Claim, counts
-    >>> c = counts([Claim("a", "a", 1.0, 1.0), Claim("b", "b", 1.0, 2.0, kind="fitted")])
+    >>> c = counts([Claim("a", "a", 1.0, 1.0), Claim("b", "b", 1.0, 2.0, kind="fitted"),
+    ...             Claim("c", "c", 1.0, 1.0, beyond_thesis=True)])
     >>> c["independent"]["reproduced"], c["other"]["deviates"], c["fitted"]["deviates"]
     (1, 1, 1)
+    >>> c["beyond"]["reproduced"]
+    1
     """
     out: dict[str, dict[str, int]] = {
-        key: dict.fromkeys(VERDICTS, 0) for key in ("independent", "other", *KINDS, "degenerate")
+        key: dict.fromkeys(VERDICTS, 0)
+        for key in ("independent", "beyond", "other", *KINDS, "degenerate")
     }
     for c in claims:
-        out["independent" if is_independent(c) else "other"][c.verdict] += 1
+        group = "independent" if is_independent(c) else "beyond" if c.beyond_thesis else "other"
+        out[group][c.verdict] += 1
         out[c.kind][c.verdict] += 1
         if c.degenerate:
             out["degenerate"][c.verdict] += 1
@@ -581,7 +600,15 @@ def chapter_box(claims: Iterable[Claim]) -> str:
         f"<b class='sc-not-reproducible'>{ind[NOT_REPRODUCIBLE]} not reproducible</b>. "
         f"Other rows (fitted, reconciliation, direction, consistency, degenerate; never "
         f"counted as reproductions): {other[REPRODUCED]} agree, {other[DEVIATES]} disagree, "
-        f"{other[NOT_REPRODUCIBLE]} not reproducible.</p>"
+        f"{other[NOT_REPRODUCIBLE]} not reproducible."
+        + (
+            f" Beyond the thesis (models or results the thesis does not have): "
+            f"{n['beyond'][REPRODUCED]} agree, {n['beyond'][DEVIATES]} disagree, "
+            f"{n['beyond'][NOT_REPRODUCIBLE]} without a reference value."
+            if sum(n["beyond"].values())
+            else ""
+        )
+        + "</p>"
         + (
             f"<details><summary>Reproduced ({len(good)})</summary><ul>{items(good)}</ul></details>"
             if good
@@ -735,17 +762,17 @@ def render_markdown(results: str | Path | None = None) -> str:
     folder = Path(results) if results is not None else results_dir()
     summary = [
         "| Chapter | Reproduced | Deviates | Not reproducible "
-        "| Other: agree | Other: disagree | Other: n. r. |",
-        "|---|---|---|---|---|---|---|",
+        "| Other: agree | Other: disagree | Other: n. r. | Beyond the thesis |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     chart_rows: list[tuple[str, dict[str, int]]] = []
-    kinds_total = {key: dict.fromkeys(VERDICTS, 0) for key in (*KINDS, "degenerate")}
+    kinds_total = {key: dict.fromkeys(VERDICTS, 0) for key in (*KINDS, "degenerate", "beyond")}
     sections: list[str] = []
     for chapter in chapters_mod.CHAPTERS:
         path = folder / f"{chapter.key}.json"
         title = f"{chapter.key}: {chapter.title}"
         if not path.is_file():
-            summary.append(f"| {title} | {PENDING} | — | — | — | — | — |")
+            summary.append(f"| {title} | {PENDING} | — | — | — | — | — | — |")
             continue
         document, claims = read_results(path)
         n = counts(claims)
@@ -756,20 +783,30 @@ def render_markdown(results: str | Path | None = None) -> str:
         chart_rows.append((chapter.key, ind))
         summary.append(
             f"| {title} | {ind[REPRODUCED]} | {ind[DEVIATES]} | {ind[NOT_REPRODUCIBLE]} "
-            f"| {other[REPRODUCED]} | {other[DEVIATES]} | {other[NOT_REPRODUCIBLE]} |"
+            f"| {other[REPRODUCED]} | {other[DEVIATES]} | {other[NOT_REPRODUCIBLE]} "
+            f"| {sum(n['beyond'].values())} |"
         )
         sections += ["", f"## {title}", ""]
         sets = document.get("parameter_sets")
         if sets:
             sections += [f"Parameter sets: {', '.join(f'`{s}`' for s in sets)}.", ""]
         sections += _raw(_claim_table(claims))
-    kinds = [
-        "| Kind | Reproduced | Deviates | Not reproducible |",
-        "|---|---|---|---|",
-    ] + [
-        f"| {key} | {c[REPRODUCED]} | {c[DEVIATES]} | {c[NOT_REPRODUCIBLE]} |"
-        for key, c in kinds_total.items()
-    ]
+    kinds = (
+        [
+            "| Kind | Reproduced | Deviates | Not reproducible |",
+            "|---|---|---|---|",
+        ]
+        + [
+            f"| {key} | {c[REPRODUCED]} | {c[DEVIATES]} | {c[NOT_REPRODUCIBLE]} |"
+            for key, c in kinds_total.items()
+            if key != "beyond"
+        ]
+        + [
+            "| beyond the thesis | {} | {} | {} |".format(
+                *(kinds_total["beyond"][v] for v in VERDICTS)
+            )
+        ]
+    )
     lines = [
         "# Reproduction scorecard",
         "",
@@ -788,7 +825,8 @@ def render_markdown(results: str | Path | None = None) -> str:
         "*Reproduced*, *Deviates* and *Not reproducible* count the independent predictions of",
         "each chapter; the other rows (fitted, reconciliation, direction, consistency or",
         "degenerate) are counted apart (*Other*; n. r.: not reproducible) and never as",
-        "reproductions.",
+        "reproductions. *Beyond the thesis* counts the rows of models or results the thesis",
+        "does not have (compared with an experiment, or with no reference value).",
         "",
         *summary,
         "",
