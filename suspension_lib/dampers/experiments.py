@@ -50,6 +50,8 @@ __all__ = [
     "ExperimentFit",
     "calibrate_fork",
     "calibrate_shock",
+    "comparison_summary",
+    "display_frame",
     "fork_comparison",
     "held_out_summary",
     "load_split",
@@ -313,20 +315,23 @@ _PHYSICAL_SOURCES: dict[str, dict[str, str]] = {
     "discharge_coefficient": {
         "provenance": "assumed",
         "source": (
-            "0.7 inside 0.6–0.85, the range for sharp-edged (0.61) to short (l/d 2–10, about "
-            "0.8) orifices: Lichtarowicz, Duggins & Markland, 'Discharge coefficients for "
-            "incompressible non-cavitating flow through long orifices', "
-            "J. Mech. Eng. Sci. 7(2), 1965"
+            "inside 0.6–0.85, sharp-edged (about 0.61; verified: the tabulated sharp-edged "
+            "orifice values 0.60–0.66, Encyclopaedia Britannica 11th ed., 'Hydromechanics') to "
+            "short orifices (l/d 2–10, about 0.8: Lichtarowicz, Duggins & Markland, 'Discharge "
+            "coefficients for incompressible non-cavitating flow through long orifices', "
+            "J. Mech. Eng. Sci. 7(2), 210–219, 1965; reference verified, the 0.8 not verified)"
         ),
     },
     "annulus_reynolds_critical": {
         "provenance": "assumed",
         "source": (
-            "2300 inside 2000–3000, the transition of concentric annuli by radius ratio "
-            "(Hanks & Bonner, 'Transitional flow phenomena in concentric annuli', Ind. Eng. "
-            "Chem. Fundam., 1971; Dou, Khoo & Tsai, 'Determining the critical condition for "
-            "turbulent transition in a full-developed annulus flow', J. Petroleum Sci. Eng. 71, "
-            "2010); pipes about 2000–2300 (Reynolds 1883)"
+            "2300 inside 2000–3000. Pipes: about 2000–2300 (Reynolds 1883, lower critical value "
+            "about 2050; reported 1760–2320; verified). Concentric annuli by radius ratio: Dou, "
+            "Khoo & Tsai, 'Determining the critical condition for turbulent transition in a "
+            "full-developed annulus flow', J. Petroleum Sci. Eng. 71, 2010 (reference verified, "
+            "its values not read); Hanks & Bonner, 'Transitional flow phenomena in concentric "
+            "annuli', Ind. Eng. Chem. Fundam., 1971 (not verified). The 2000–3000 range for "
+            "annuli is not verified"
         ),
         "note": (
             "On the rig the gap Reynolds number stays below 610 even if one annulus carried "
@@ -520,6 +525,105 @@ def held_out_summary(frame: pd.DataFrame) -> pd.DataFrame:
     out = f.groupby(["quantity", "split"])[cols].agg(lambda s: float(np.mean(np.abs(s))))
     out.columns = list(MODELS)
     return out
+
+
+COMPARISON_NAMES: dict[tuple[str, str], str] = {
+    ("3.1", "delta_force"): "fork ΔF [%]",
+    ("3.2", "delta_force"): "shock ΔF [%]",
+    ("6.3", "tr_p"): "rig TR_p [-]",
+    ("6.3", "tr_h"): "rig TR_h [-]",
+}
+"""(table, quantity) → the row label of :func:`comparison_summary` (with the error's unit)."""
+
+
+def comparison_summary(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Mean absolute error against the experiment of every model, fitted and held-out apart.
+
+    Parameters
+    ----------
+    frames : dict
+        Table id (``"3.1"``, ``"3.2"``, ``"6.3"``) → its four-way frame
+        (:func:`fork_comparison`, :func:`shock_comparison`,
+        :func:`suspension_lib.design.rig.rig_comparison`); any subset.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``comparison`` (:data:`COMPARISON_NAMES`), ``split`` (held out first), one per
+        model of :data:`MODELS`, ``n_parameters`` and ``n_values`` (of the physical model's
+        fit, :data:`FIT_SIZES`).
+
+    Examples
+    --------
+    >>> s = comparison_summary({"3.1": fork_comparison()})
+    >>> held = s.set_index("split").loc["held out"]
+    >>> round(float(held.physical), 2), int(held.n_parameters), int(held.n_values)
+    (13.0, 4, 5)
+    """
+    rows = []
+    for table_id, frame in frames.items():
+        for (quantity, split), r in held_out_summary(frame).iterrows():
+            rows.append(
+                {
+                    "comparison": COMPARISON_NAMES[(table_id, quantity)],
+                    "split": split,
+                    **{m: float(r[m]) for m in MODELS},
+                    "n_parameters": FIT_SIZES[table_id][0],
+                    "n_values": FIT_SIZES[table_id][1],
+                }
+            )
+    order = list(COMPARISON_NAMES.values())
+    out = pd.DataFrame(rows)
+    out["_k"] = out.comparison.map(order.index)
+    return (
+        out.sort_values(["_k", "split"], ascending=[True, False])
+        .drop(columns="_k")
+        .reset_index(drop=True)
+    )
+
+
+_DISPLAY_NAMES = {
+    "thesis_sim": "thesis simulation",
+    "listing": "thesis-law model (ours)",
+    "physical": "physical model (ours)",
+}
+
+
+def display_frame(frame: pd.DataFrame, unit: str) -> pd.DataFrame:
+    """A four-way frame with reader's column names and a ``split`` column (fitted / held out).
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`fork_comparison`, :func:`shock_comparison` or
+        :func:`suspension_lib.design.rig.rig_comparison` (one quantity).
+    unit : str
+        Unit of the values (``"N"``, ``"-"``); the errors are in percent when the frame's
+        errors are relative (``unit`` not ``"-"``), else in ``unit``.
+
+    Examples
+    --------
+    >>> f = pd.DataFrame({"row": [1], "amplitude_mm": [25.4], "frequency_hz": [1.0],
+    ...                   "held_out": [True], "experiment": [100.0], "thesis_sim": [110.0],
+    ...                   "listing": [90.0], "physical": [101.0]})
+    >>> list(display_frame(with_errors(f, relative=True), "N").columns)[3:6]
+    ['experiment [N]', 'thesis simulation [N]', 'thesis-law model (ours) [N]']
+    """
+    err_unit = "%" if unit != "-" else unit
+    out = frame.drop(columns=[c for c in ("held_out", "quantity") if c in frame])
+    out.insert(len(out.columns), "split", np.where(frame["held_out"], "held out", "fitted"))
+    names = {
+        "row": "row",
+        "amplitude_mm": "stroke [mm]" if "frequency_hz" in frame else "Y [mm]",
+        "frequency_hz": "f [Hz]",
+        "experiment": f"experiment [{unit}]",
+        **{m: f"{n} [{unit}]" for m, n in _DISPLAY_NAMES.items()},
+        **{
+            f"{m}_error": f"{n.split(' (')[0]} − exp. [{err_unit}]"
+            for m, n in _DISPLAY_NAMES.items()
+        },
+    }
+    return out.rename(columns=names)
 
 
 # --- figures ----------------------------------------------------------------------------------

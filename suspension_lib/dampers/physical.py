@@ -77,10 +77,12 @@ LITERATURE_RANGES: dict[str, tuple[float, float]] = {
 """Ranges of the literature the physical laws stay within (sources in the YAML ``source:``).
 
 Annular gaps: laminar–turbulent transition at ``Re = ρ u D_h / μ`` of about 2000–3000
-(concentric annuli, Hanks & Bonner 1971; pipes ≈ 2300). Sharp orifices: the laminar law
-``C_d = δ √Re`` (δ ≈ 0.2) meets the turbulent ``C_d ≈ 0.6`` at ``Re ≈ (0.61/0.2)² ≈ 9``
-(Merritt 1967, after Wuest 1954). Discharge coefficient of sharp and short orifices
-0.6–0.85 (Lichtarowicz, Duggins & Markland 1965).
+(concentric annuli: Dou, Khoo & Tsai 2010, reference verified, values not read; Hanks &
+Bonner 1971, not verified; the annulus range itself not verified). Pipes: about 2000–2300
+(Reynolds 1883, verified). Sharp orifices: the laminar law ``C_d = δ √Re`` (δ ≈ 0.2) meets
+the turbulent ``C_d ≈ 0.6`` at ``Re ≈ (0.61/0.2)² ≈ 9`` (Merritt 1967, after Wuest 1954;
+checked). Discharge coefficient: sharp-edged about 0.61 (verified), short orifices up to
+about 0.8 (Lichtarowicz, Duggins & Markland 1965; reference verified, the value not).
 """
 
 _BLASIUS_EXPONENT = 1.75

@@ -33,8 +33,6 @@ import yaml
 from suspension_lib import params as system_params
 from suspension_lib import thesis
 from suspension_lib.dampers.experiments import (
-    FIT_SIZES,
-    MODELS,
     ExperimentFit,
     calibrate_fork,
     calibrate_shock,
@@ -45,6 +43,7 @@ from suspension_lib.dampers.experiments import (
     with_errors,
     write_physical_set,
 )
+from suspension_lib.dampers.experiments import comparison_summary as experiments_comparison_summary
 from suspension_lib.design.factors import apply_design
 from suspension_lib.model import _engine as engine
 from suspension_lib.model import harmonic
@@ -59,6 +58,7 @@ __all__ = [
     "RigSetting",
     "calibrate_rig",
     "comparison_summary",
+    "listing_rig",
     "load_rig_setting",
     "main",
     "plot_rig_tr",
@@ -102,16 +102,45 @@ def _thesis_3_factors() -> dict[str, float]:
     return {f: float(t62.loc[f, "optimal"] / t62.loc[f, "existing"]) for f in t62.index}
 
 
-@cache
-def _listing_rig() -> tuple[SystemParams, SystemParams]:
-    """``(unscaled rig, design)`` exactly as chapter 6 builds Table 6.3 (guide = seal friction)."""
-    s = system_params.load("optf").system
+def listing_rig(
+    system: SystemParams | None = None, guide_friction_ratio: float = 1.0
+) -> tuple[SystemParams, SystemParams]:
+    """``(unscaled rig, design)`` as chapter 6 builds Table 6.3 from the thesis's Table 6.2.
+
+    Parameters
+    ----------
+    system : SystemParams, optional
+        The frequency-domain set (``optf`` when not given).
+    guide_friction_ratio : float
+        Guidance friction (eq. 4.3) as a multiple of the set's seal friction (assumed: the
+        thesis does not publish it).
+
+    Returns
+    -------
+    tuple of SystemParams
+        The rig with the existing design, and with the Table 6.2 factors applied. The thesis's
+        V0 factor breaks CONST's bound, so the travel limit is lowered to 90 % of the design's
+        air column (the frequency runs never come near it).
+
+    Examples
+    --------
+    >>> unscaled, design = listing_rig()
+    >>> unscaled.guide_friction_N == unscaled.seal_friction_N, round(1000 * design.max_travel_m)
+    (True, 145)
+    """
+    s = system if system is not None else system_params.load("optf").system
     factors = _thesis_3_factors()
     v0_column_m = factors["V0"] * s.air_volume_m3 / s.air_area_m2
     rig = s.replace(
-        guide_friction_N=s.seal_friction_N, max_travel_m=min(s.max_travel_m, 0.9 * v0_column_m)
+        guide_friction_N=guide_friction_ratio * s.seal_friction_N,
+        max_travel_m=min(s.max_travel_m, 0.9 * v0_column_m),
     )
     return rig, apply_design(rig, factors)
+
+
+@cache
+def _listing_rig() -> tuple[SystemParams, SystemParams]:
+    return listing_rig()
 
 
 def rig_system(setting: RigSetting | None = None) -> SystemParams:
@@ -250,12 +279,16 @@ def load_rig_setting(path: str | Path | None = None) -> RigSetting:
     return RigSetting(**yaml.safe_load(p.read_text(encoding="utf-8"))["values"])
 
 
-def rig_comparison(setting: RigSetting | None = None) -> pd.DataFrame:
+def rig_comparison(
+    setting: RigSetting | None = None,
+    listing: tuple[SystemParams, SystemParams] | None = None,
+) -> pd.DataFrame:
     """Table 6.3, four ways, long format: one row per amplitude and quantity (TR_p, TR_h).
 
     ``listing`` is chapter 6's rig (the listing's grid amplitude nearest to the row, as the
     chapter prints it); ``physical`` the calibrated rig (:func:`load_rig_setting`) at the row's
-    amplitude. Errors are absolute (``model − experiment``).
+    amplitude. Errors are absolute (``model − experiment``). ``listing``: the
+    ``(unscaled rig, design)`` of :func:`listing_rig` (its defaults when not given).
 
     Examples
     --------
@@ -265,7 +298,7 @@ def rig_comparison(setting: RigSetting | None = None) -> pd.DataFrame:
     """
     setting = setting or load_rig_setting()
     t63 = thesis.load_table("6.3")
-    unscaled, design = _listing_rig()
+    unscaled, design = listing if listing is not None else _listing_rig()
     ri = indices.frequency_index(design, params_unscaled=unscaled)
     amps = t63.amplitude_mm.to_numpy(dtype=float)
     trp, trh = rig_transmissibility(rig_system(setting), amps)
@@ -317,44 +350,25 @@ def comparison_summary(
     >>> s[s.split == "held out"].set_index("comparison").physical.round(3).to_dict()
     {'fork ΔF [%]': 12.997, 'shock ΔF [%]': 11.868, 'rig TR_p [-]': 0.361, 'rig TR_h [-]': 0.073}
     """
-    frames = {
-        "3.1": fork if fork is not None else fork_comparison(),
-        "3.2": shock if shock is not None else shock_comparison(),
-        "6.3": rig if rig is not None else rig_comparison(),
-    }
-    names = {
-        ("3.1", "delta_force"): "fork ΔF [%]",
-        ("3.2", "delta_force"): "shock ΔF [%]",
-        ("6.3", "tr_p"): "rig TR_p [-]",
-        ("6.3", "tr_h"): "rig TR_h [-]",
-    }
-    rows = []
-    for table_id, frame in frames.items():
-        for (quantity, split), r in held_out_summary(frame).iterrows():
-            rows.append(
-                {
-                    "comparison": names[(table_id, quantity)],
-                    "split": split,
-                    **{m: float(r[m]) for m in MODELS},
-                    "n_parameters": FIT_SIZES[table_id][0],
-                    "n_values": FIT_SIZES[table_id][1],
-                }
-            )
-    order = list(names.values())
-    out = pd.DataFrame(rows)
-    out["_k"] = out.comparison.map(order.index)
-    return (
-        out.sort_values(["_k", "split"], ascending=[True, False])
-        .drop(columns="_k")
-        .reset_index(drop=True)
+    return experiments_comparison_summary(
+        {
+            "3.1": fork if fork is not None else fork_comparison(),
+            "3.2": shock if shock is not None else shock_comparison(),
+            "6.3": rig if rig is not None else rig_comparison(),
+        }
     )
 
 
-def plot_rig_tr(setting: RigSetting | None = None, axes: Any = None, n: int = 16) -> Any:
+def plot_rig_tr(
+    setting: RigSetting | None = None,
+    axes: Any = None,
+    n: int = 16,
+    listing: tuple[SystemParams, SystemParams] | None = None,
+) -> Any:
     """TR_p and TR_h against amplitude: listing-style and calibrated rig, Table 6.3's points.
 
     Experimental points are open markers (filled grey where held out), the thesis's numerical
-    column crosses.
+    column crosses. ``listing`` as :func:`rig_comparison`.
 
     Examples
     --------
@@ -370,7 +384,9 @@ def plot_rig_tr(setting: RigSetting | None = None, axes: Any = None, n: int = 16
     t63 = thesis.load_table("6.3")
     amps = np.linspace(6.35, 25.4, n)
     curves = {
-        "listing-style rig": rig_transmissibility(rig_system(), amps),
+        "listing-style rig": rig_transmissibility(
+            (listing if listing is not None else _listing_rig())[1], amps
+        ),
         "calibrated rig": rig_transmissibility(rig_system(setting), amps),
     }
     _, held = split_rows("6.3")

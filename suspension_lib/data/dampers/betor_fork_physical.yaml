@@ -62,9 +62,11 @@ parameters:
     value: 0.7
     unit: '1'
     provenance: assumed
-    source: '0.7 inside 0.6–0.85, the range for sharp-edged (0.61) to short (l/d 2–10, about 0.8) orifices:
-      Lichtarowicz, Duggins & Markland, ''Discharge coefficients for incompressible non-cavitating flow
-      through long orifices'', J. Mech. Eng. Sci. 7(2), 1965'
+    source: 'inside 0.6–0.85, sharp-edged (about 0.61; verified: the tabulated sharp-edged orifice values
+      0.60–0.66, Encyclopaedia Britannica 11th ed., ''Hydromechanics'') to short orifices (l/d 2–10, about
+      0.8: Lichtarowicz, Duggins & Markland, ''Discharge coefficients for incompressible non-cavitating
+      flow through long orifices'', J. Mech. Eng. Sci. 7(2), 210–219, 1965; reference verified, the 0.8
+      not verified)'
   rod_orifice_1_area_m2:
     value: 1.0e-08
     unit: m²
@@ -131,10 +133,12 @@ parameters:
     value: 2300.0
     unit: '1'
     provenance: assumed
-    source: 2300 inside 2000–3000, the transition of concentric annuli by radius ratio (Hanks & Bonner,
-      'Transitional flow phenomena in concentric annuli', Ind. Eng. Chem. Fundam., 1971; Dou, Khoo & Tsai,
-      'Determining the critical condition for turbulent transition in a full-developed annulus flow',
-      J. Petroleum Sci. Eng. 71, 2010); pipes about 2000–2300 (Reynolds 1883)
+    source: '2300 inside 2000–3000. Pipes: about 2000–2300 (Reynolds 1883, lower critical value about
+      2050; reported 1760–2320; verified). Concentric annuli by radius ratio: Dou, Khoo & Tsai, ''Determining
+      the critical condition for turbulent transition in a full-developed annulus flow'', J. Petroleum
+      Sci. Eng. 71, 2010 (reference verified, its values not read); Hanks & Bonner, ''Transitional flow
+      phenomena in concentric annuli'', Ind. Eng. Chem. Fundam., 1971 (not verified). The 2000–3000 range
+      for annuli is not verified'
     note: 'On the rig the gap Reynolds number stays below 610 even if one annulus carried all the flow
       of the fastest row (0.48 m/s): the annuli stay laminar, and the thesis''s fitted switch at 170 has
       no counterpart in the literature.'

@@ -2,8 +2,8 @@ name: works_shock_physical
 title: Physical law of the Works Performance rear shock absorber (issue 14)
 description: 'The geometry of the thesis-law set with the physical law of suspension_lib/dampers/physical.py,
   calibrated against the experimental column of Table 3.2: 3 parameters fitted on 3 experimental values
-  of Table 3.2 (rows 1, 3, 4); held out rows 2, 5 (data/dampers/experiments/holdout.yaml). quasi-static mid-stroke
-  ΔF in the fit; valve dynamics as the thesis''s in the comparison.'
+  of Table 3.2 (rows 1, 3, 4); held out rows 2, 5 (data/dampers/experiments/holdout.yaml). quasi-static
+  mid-stroke ΔF in the fit; valve dynamics as the thesis''s in the comparison.'
 parameters:
   piston_diameter_m:
     value: 0.0381
@@ -32,9 +32,11 @@ parameters:
     value: 0.67
     unit: '1'
     provenance: assumed
-    source: '0.7 inside 0.6–0.85, the range for sharp-edged (0.61) to short (l/d 2–10, about 0.8) orifices:
-      Lichtarowicz, Duggins & Markland, ''Discharge coefficients for incompressible non-cavitating flow
-      through long orifices'', J. Mech. Eng. Sci. 7(2), 1965'
+    source: 'inside 0.6–0.85, sharp-edged (about 0.61; verified: the tabulated sharp-edged orifice values
+      0.60–0.66, Encyclopaedia Britannica 11th ed., ''Hydromechanics'') to short orifices (l/d 2–10, about
+      0.8: Lichtarowicz, Duggins & Markland, ''Discharge coefficients for incompressible non-cavitating
+      flow through long orifices'', J. Mech. Eng. Sci. 7(2), 210–219, 1965; reference verified, the 0.8
+      not verified)'
   density_kg_per_m3:
     value: 880.8
     unit: kg/m³
