@@ -279,3 +279,25 @@ def test_comparison_summary_states_parameters_beside_values():
     assert len(summary) == 8 and set(summary.split) == {"fitted", "held out"}
     assert (summary.n_parameters <= summary.n_values).all()
     assert ex.FIT_SIZES["3.1"] == (ex.calibrate_fork().n_parameters, 5)
+
+
+def test_display_frame_names_the_split_and_the_models():
+    frame = ex.fork_comparison()
+    shown = ex.display_frame(frame, "N")
+    assert list(shown.split) == ["held out" if h else "fitted" for h in frame.held_out]
+    assert "physical model (ours) [N]" in shown and "physical model − exp. [%]" in shown
+    names = {"physical": "calibrated rig (ours)"}
+    rig_shown = ex.display_frame(rig.rig_comparison().query("quantity == 'tr_p'"), "-", names)
+    assert "calibrated rig (ours) [-]" in rig_shown and "calibrated rig − exp. [-]" in rig_shown
+    assert "Y [mm]" in rig_shown and "quantity" not in rig_shown
+
+
+def test_listing_rig_guide_friction_ratio_and_comparison_argument():
+    unscaled, design = rig.listing_rig(guide_friction_ratio=2.0)
+    assert unscaled.guide_friction_N == 2.0 * unscaled.seal_friction_N
+    default = rig.rig_comparison()
+    same = rig.rig_comparison(listing=rig.listing_rig())
+    assert default.equals(same)
+    other = rig.rig_comparison(listing=(unscaled, design))
+    assert not other.listing.equals(default.listing)
+    assert other.physical.equals(default.physical)  # the calibrated rig does not move

@@ -589,7 +589,9 @@ _DISPLAY_NAMES = {
 }
 
 
-def display_frame(frame: pd.DataFrame, unit: str) -> pd.DataFrame:
+def display_frame(
+    frame: pd.DataFrame, unit: str, names: dict[str, str] | None = None
+) -> pd.DataFrame:
     """A four-way frame with reader's column names and a ``split`` column (fitted / held out).
 
     Parameters
@@ -600,6 +602,9 @@ def display_frame(frame: pd.DataFrame, unit: str) -> pd.DataFrame:
     unit : str
         Unit of the values (``"N"``, ``"-"``); the errors are in percent when the frame's
         errors are relative (``unit`` not ``"-"``), else in ``unit``.
+    names : dict, optional
+        Model (:data:`MODELS`) → the name a reader sees, for the models it names (the rig:
+        ``{"listing": "listing-style rig (ours)", ...}``).
 
     Examples
     --------
@@ -610,6 +615,7 @@ def display_frame(frame: pd.DataFrame, unit: str) -> pd.DataFrame:
     ['experiment [N]', 'thesis simulation [N]', 'thesis-law model (ours) [N]']
     """
     err_unit = "%" if unit != "-" else unit
+    shown = {**_DISPLAY_NAMES, **(names or {})}
     out = frame.drop(columns=[c for c in ("held_out", "quantity") if c in frame])
     out.insert(len(out.columns), "split", np.where(frame["held_out"], "held out", "fitted"))
     names = {
@@ -617,11 +623,8 @@ def display_frame(frame: pd.DataFrame, unit: str) -> pd.DataFrame:
         "amplitude_mm": "stroke [mm]" if "frequency_hz" in frame else "Y [mm]",
         "frequency_hz": "f [Hz]",
         "experiment": f"experiment [{unit}]",
-        **{m: f"{n} [{unit}]" for m, n in _DISPLAY_NAMES.items()},
-        **{
-            f"{m}_error": f"{n.split(' (')[0]} − exp. [{err_unit}]"
-            for m, n in _DISPLAY_NAMES.items()
-        },
+        **{m: f"{n} [{unit}]" for m, n in shown.items()},
+        **{f"{m}_error": f"{n.split(' (')[0]} − exp. [{err_unit}]" for m, n in shown.items()},
     }
     return out.rename(columns=names)
 
