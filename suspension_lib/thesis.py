@@ -221,3 +221,28 @@ def best_methods(spectrum: str, column: str = "best") -> dict[str, str]:
         known = ", ".join(dict.fromkeys(df["spectrum"]))
         raise KeyError(f"unknown spectrum {spectrum!r}; known: {known}")
     return {c: m for c, m in zip(rows["case"], rows[column], strict=True) if m}
+
+
+def frequency_range(name: str) -> tuple[float, float]:
+    """A frequency range the text of chapter 7 reads its figures by, ``(low_hz, high_hz)``.
+
+    Read from ``data/thesis/frequency_ranges.csv`` (with the quotation and OCR line):
+    ``low`` and ``high`` (Figs. 7.10-7.13, "0 to 4 Hz", "4 to 20 Hz") and
+    ``coulomb_dominant`` (Fig. 7.14, "3 to 10 Hz").
+
+    Raises
+    ------
+    KeyError
+        If ``name`` is unknown.
+
+    Examples
+    --------
+    >>> from suspension_lib import thesis
+    >>> thesis.frequency_range("low"), thesis.frequency_range("coulomb_dominant")
+    ((0.0, 4.0), (3.0, 10.0))
+    """
+    df = pd.read_csv(_thesis_dir() / "frequency_ranges.csv", dtype=str, keep_default_na=False)
+    rows = df[df["range"] == name]
+    if rows.empty:
+        raise KeyError(f"unknown range {name!r}; known: {', '.join(df['range'])}")
+    return float(rows["low_hz"].iloc[0]), float(rows["high_hz"].iloc[0])

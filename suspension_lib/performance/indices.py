@@ -399,3 +399,93 @@ def time_index(params: SystemParams, stick: str = "thesis", **numerics: Any) -> 
         stop_velocity_m_per_s=steps.stop_velocity_m_per_s(params.hydraulic_stop_travel_m),
         seconds=seconds,
     )
+
+
+def landing_velocity_m_per_s(height_m: float) -> float:
+    """Velocity of a free fall from ``height_m``, ``v = √(2 g h)``, m/s (§4.2.2).
+
+    §4.2.2 relates the jumps of "up to two meters" to the velocity steps "of up to 6.3 m/s"
+    a landing on both wheels produces; ``g`` is the standard gravity of
+    ``data/physical`` (:func:`suspension_lib.model.physical.load_physical`).
+
+    Examples
+    --------
+    >>> from suspension_lib.performance.indices import landing_velocity_m_per_s
+    >>> round(landing_velocity_m_per_s(2.0), 3)
+    6.263
+    """
+    from suspension_lib.model.physical import load_physical
+
+    h = float(height_m)
+    if not (np.isfinite(h) and h >= 0.0):
+        raise ValueError(f"height_m: must be finite and >= 0 (got {h})")
+    return float(np.sqrt(2.0 * load_physical().gravity_m_per_s2 * h))
+
+
+@dataclass(frozen=True)
+class FirstStrokeResult:
+    """Path 0-1-2 of velocity steps, read as §5.3 reads Fig. 4.5(a).
+
+    Attributes
+    ----------
+    velocities_m_per_s : ndarray
+        The step velocities v.
+    energy_J : ndarray
+        ``∫ F dz`` over path 0-1-2 (the area beneath it), J.
+    kinetic_energy_J : ndarray
+        ``m v²/2``, J: what the stroke must store and dissipate.
+    peak_force_N, peak_force_travel_m, max_travel_m : ndarray
+        ``F_p``, the travel z at which it occurs, and the travel at the stroke end.
+    """
+
+    velocities_m_per_s: np.ndarray
+    energy_J: np.ndarray
+    kinetic_energy_J: np.ndarray
+    peak_force_N: np.ndarray
+    peak_force_travel_m: np.ndarray
+    max_travel_m: np.ndarray
+
+    @property
+    def energy_mismatch(self) -> np.ndarray:
+        """``|∫F dz − m v²/2| / (m v²/2)`` per step."""
+        return np.abs(self.energy_J - self.kinetic_energy_J) / self.kinetic_energy_J
+
+
+def first_stroke(
+    params: SystemParams, velocities: Sequence[float] | np.ndarray | None = None, **numerics: Any
+) -> FirstStrokeResult:
+    """Energy beneath path 0-1-2 and where its peak force lies (§5.3, Fig. 4.5(a)).
+
+    "The area beneath path 0-1-2 is the energy stored and dissipated during the first quarter
+    period of response" (§5.3): with the base moving at constant velocity, the stroke stops
+    the mass relative to the base, so the area must equal ``m v²/2``.
+
+    Parameters
+    ----------
+    params : SystemParams
+        The system.
+    velocities : array_like, optional
+        Step velocities, m/s (default: the listing's 26, 1-6 m/s).
+    **numerics
+        Step options (see :mod:`suspension_lib.model.transient`).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.performance.indices import first_stroke
+    >>> r = first_stroke(params.load("optt").system, [1.0, 4.0])
+    >>> bool(r.energy_mismatch.max() < 1e-3), bool(r.peak_force_travel_m[1] < r.max_travel_m[1])
+    (True, True)
+    """
+    v = listing_velocities() if velocities is None else np.asarray(velocities, float)
+    steps = velocity_steps(params, v, trajectories=True, **numerics).steps or []
+    energy = np.array([float(np.trapezoid(s.force_N, s.z_m)) for s in steps])
+    at_peak = np.array([float(s.z_m[int(np.argmax(s.force_N))]) for s in steps])
+    return FirstStrokeResult(
+        velocities_m_per_s=v,
+        energy_J=energy,
+        kinetic_energy_J=0.5 * params.mass_kg * v**2,
+        peak_force_N=np.array([s.peak_force_N for s in steps]),
+        peak_force_travel_m=at_peak,
+        max_travel_m=np.array([s.max_travel_m for s in steps]),
+    )

@@ -239,4 +239,82 @@ def rank_comparison(ours: pd.DataFrame, thesis: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-__all__ = ["ErrorMeasures", "QUANTITIES", "error_measures", "error_table", "rank_comparison"]
+def band_errors(
+    truth: TrueResponse,
+    results: Mapping[str, LinearizationResult],
+    low_hz: float,
+    high_hz: float,
+) -> pd.DataFrame:
+    """E2M and E2MD restricted to the lines ``low_hz < f ≤ high_hz`` (Figs. 7.10-7.13).
+
+    The thesis reads Figs. 7.10-7.13 by range ("the low frequency range (0 to 4 Hz)", "the
+    high frequency range (4 to 20 Hz)"); this is the error measure of Tables 7.1/7.2 over the
+    lines of one range, in SI, and the same divided by the mean true response of the range
+    (a relative error).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``method``; columns ``acceleration`` ((m/s²)²), ``displacement`` (m),
+        ``acceleration_relative`` and ``displacement_relative`` (dimensionless).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.stochastic import errors, linearization, sm50, spectra
+    >>> system, field = params.load("stochastic").system, spectra.load("field")
+    >>> truth = sm50.true_response(system, field, "coulomb")
+    >>> runs = linearization.linearize_all(system, field, "coulomb", methods=("DHLFM", "SLFM"))
+    >>> tab = errors.band_errors(truth, runs, 4.0, 20.0)
+    >>> list(tab.index), bool(tab.loc["DHLFM", "acceleration"] < tab.loc["SLFM", "acceleration"])
+    (['DHLFM', 'SLFM'], True)
+    """
+    f = truth.frequencies_hz
+    band = (f > low_hz) & (f <= high_hz)
+    rows = {}
+    for method, r in results.items():
+        if not np.array_equal(f, r.frequencies_hz):
+            raise ValueError("truth and result must share the spectral lines")
+        acc = float(np.mean(np.abs(truth.ms_acceleration[band] - r.ms_acceleration[band])))
+        disp = float(np.mean(np.abs(truth.rms_displacement_m[band] - r.rms_displacement_m[band])))
+        rows[method] = {
+            "acceleration": acc,
+            "displacement": disp,
+            "acceleration_relative": acc / float(np.mean(truth.ms_acceleration[band])),
+            "displacement_relative": disp / float(np.mean(truth.rms_displacement_m[band])),
+        }
+    return pd.DataFrame.from_dict(rows, orient="index").rename_axis("method")
+
+
+def spectrum_step_hz(
+    frequencies_hz: np.ndarray, ms_acceleration: np.ndarray, above_hz: float = 0.0
+) -> float:
+    """The line before the largest drop of a ms acceleration spectrum above ``above_hz``, Hz.
+
+    "The change at 12.5 Hz" of Figs. 7.10 and 7.12: the last line at which the excitation
+    still breaks the seal friction away, after which the ms acceleration falls by orders of
+    magnitude. The drop is measured on the logarithm, from one line to the next.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from suspension_lib.stochastic.errors import spectrum_step_hz
+    >>> f = np.arange(1, 9) * 0.5
+    >>> spectrum_step_hz(f, np.array([1.0, 2, 3, 3, 3, 0.01, 0.01, 0.01]))
+    2.5
+    """
+    f = np.asarray(frequencies_hz, float)
+    a = np.log(np.maximum(np.asarray(ms_acceleration, float), np.finfo(float).tiny))
+    drop = np.where(f[1:] > above_hz, np.diff(a), 0.0)
+    return float(f[int(np.argmin(drop))])
+
+
+__all__ = [
+    "ErrorMeasures",
+    "QUANTITIES",
+    "band_errors",
+    "error_measures",
+    "error_table",
+    "rank_comparison",
+    "spectrum_step_hz",
+]

@@ -1122,6 +1122,207 @@ def linearize_all(
     return {m: linearize(params, spectrum, m, case, **options) for m in methods}
 
 
+# --- the laboratory model: guidance stiction on the absolute velocity (§7.6.1, Fig. 7.14) ---
+
+
+def _guided_line(
+    terms: NonlinearTerms,
+    guide_N: float,
+    omega: float,
+    amplitude: float,
+    tol: Tolerances,
+) -> tuple[complex, complex, float, float, float, int, str]:
+    """DHLFM at one line with a guidance friction ``F_g sgn ẋ`` on the absolute velocity.
+
+    The linear system is ``m ẍ + c ż + k z + c_g ẋ = 0``, ``z = x − y``. With ``D = k − mω²
+    + iω(c + c_g)``: ``X/Y = (k + iωc)/D`` and ``Z/Y = (mω² − iωc_g)/D``. The seal, quadratic
+    and air terms are linearized as DHLFM does (:func:`force_damping`, :func:`force_stiffness`
+    at the relative amplitude Z); the guide friction the same way at the absolute amplitude
+    X (``c_g = F_g/(ωX/√2)``). Both are relaxed as the listing relaxes ``c``
+    (``c ← (c + C2)/2``). Returns ``X/Y``, ``Z/Y``, ``c``, ``c_g``, ``k``, iterations, exit.
+    """
+    if amplitude <= 0.0:
+        return 0j, 0j, math.nan, math.nan, math.nan, 0, "no excitation"
+    m = terms.mass_kg
+    cap = _DAMPING_CAP["DHLFM"]
+    c, cg, k = (
+        START_DAMPING_N_S_PER_M,
+        (START_DAMPING_N_S_PER_M if guide_N > 0 else 0.0),
+        (terms.spring_rate_N_per_m),
+    )
+    for it in range(1, tol.max_iterations + 1):
+        d = complex(k - m * omega * omega, omega * (c + cg))
+        x_ratio = complex(k, omega * c) / d
+        z_ratio = complex(m * omega * omega, -omega * cg) / d
+        z = abs(z_ratio) * amplitude
+        x = abs(x_ratio) * amplitude
+        c2 = float(
+            force_damping(
+                omega, z, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
+            )
+        )
+        cg2 = float(force_damping(omega, x, coulomb_N=guide_N)) if guide_N > 0 else 0.0
+        ok_c = math.isfinite(c2) and abs(c - c2) <= tol.damping_rtol * abs(c2)
+        ok_g = guide_N <= 0 or (math.isfinite(cg2) and abs(cg - cg2) <= tol.damping_rtol * cg2)
+        c, cg = 0.5 * (c + c2), 0.5 * (cg + cg2)
+        if not math.isfinite(c) or c >= cap or z <= tol.min_amplitude_m:
+            return 1.0 + 0j, 0j, math.inf, cg, k, it, "stuck (seal)"
+        if not math.isfinite(cg) or cg >= cap:
+            return 0j, -1.0 + 0j, c, math.inf, k, it, "held (guide)"
+        if not (ok_c and ok_g):
+            continue
+        if not terms.air_on:
+            return x_ratio, z_ratio, c, cg, k, it, "converged"
+        k_old = k
+        k = float(force_stiffness(z, terms))
+        if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
+            return x_ratio, z_ratio, c, cg, k, it, "converged"
+    return x_ratio, z_ratio, c, cg, k, tol.max_iterations, "max iterations"
+
+
+def laboratory_dhlfm(
+    params: SystemParams,
+    spectrum: Spectrum,
+    guide_friction_N: float | None = None,
+    tolerances: Tolerances = DEFAULT_TOLERANCES,
+) -> LinearizationResult:
+    """DHLFM of the laboratory model with guidance stiction (§7.6.1, Fig. 7.14).
+
+    The thesis applied the DHLFM "to the laboratory suspension model which included the
+    guidance stiction (equations 4.2 and 4.3)" under the field spectrum. The guidance
+    friction acts on the absolute velocity ẋ (eq. 4.3), so it is a damper to ground in the
+    linear system; see :func:`_guided_line`. With ``guide_friction_N = 0`` this is
+    :func:`linearize` with ``"DHLFM"`` and case ``"all"``.
+
+    Parameters
+    ----------
+    params : SystemParams
+        The system (all three nonlinearities act).
+    spectrum : Spectrum
+        Input spectrum (the thesis used the field spectrum, Fig. 7.6).
+    guide_friction_N : float, optional
+        Guidance friction F_g, N (default: ``params.guide_friction_N``). The thesis never
+        prints it.
+    tolerances : Tolerances
+        Convergence rules.
+
+    Returns
+    -------
+    LinearizationResult
+        ``method`` ``"DHLFM"``, ``case`` ``"laboratory"``; ``equivalent_damping_N_s_per_m``
+        is the relative (seal and damper) c per line.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from suspension_lib import params
+    >>> from suspension_lib.stochastic import spectra
+    >>> from suspension_lib.stochastic.linearization import laboratory_dhlfm, linearize
+    >>> system, field = params.load("stochastic").system, spectra.load("field")
+    >>> free = laboratory_dhlfm(system, field, guide_friction_N=0.0)
+    >>> bool(np.allclose(free.ms_acceleration, linearize(system, field, "DHLFM").ms_acceleration))
+    True
+    >>> lab = laboratory_dhlfm(system, field, guide_friction_N=system.seal_friction_N)
+    >>> lab.case, bool(lab.ms_acceleration.sum() < free.ms_acceleration.sum())
+    ('laboratory', True)
+    """
+    guide = params.guide_friction_N if guide_friction_N is None else float(guide_friction_N)
+    if not (math.isfinite(guide) and guide >= 0.0):
+        raise ParameterError(f"guide_friction_N: must be finite and >= 0 (got {guide})")
+    terms = NonlinearTerms.from_params(params)
+    w = spectrum.omega_rad_per_s
+    amp = spectrum.amplitudes_m()
+    s = spectrum.ms_acceleration_m2_per_s4
+    out = [
+        _guided_line(terms, guide, float(w[j]), float(amp[j]), tolerances) for j in range(w.size)
+    ]
+    acc = np.array([abs(o[0]) ** 2 for o in out]) * s
+    disp = np.array([abs(o[1]) for o in out]) * amp * RMS_FACTOR
+    notes = [
+        "laboratory model: guidance stiction on ẋ (eq. 4.3) linearized as a damper to ground, "
+        f"F_g = {guide:g} N (not printed in the thesis)"
+    ]
+    if spectrum.is_reconstruction:
+        notes.insert(0, "input spectrum is a RECONSTRUCTION (LBSPC2.DAT was never published)")
+    return LinearizationResult(
+        method="DHLFM",
+        case="laboratory",
+        spectrum_name=spectrum.name,
+        is_reconstruction=spectrum.is_reconstruction,
+        frequencies_hz=spectrum.frequencies_hz.copy(),
+        input_ms_acceleration=s.copy(),
+        ms_acceleration=acc,
+        rms_displacement_m=disp,
+        equivalent_damping_N_s_per_m=np.array([o[2] for o in out]),
+        equivalent_stiffness_N_per_m=np.array([o[4] for o in out]),
+        iterations=np.array([o[5] for o in out], int),
+        exit_reason=tuple(o[6] for o in out),
+        notes=tuple(notes),
+    )
+
+
+def damping_parts(result: LinearizationResult, params: SystemParams) -> dict[str, np.ndarray]:
+    """The equivalent damping of a DHL result split into its Coulomb and quadratic parts.
+
+    Each part is the method's own formula (:func:`force_damping` for the force methods,
+    :func:`energy_damping` for the energy ones) with only that term, at the line's relative
+    amplitude ``Z = √2 z_rms``; used to say which term dominates where (§7.6.1: "in the 3 to
+    10 Hz range, the dominant damping characteristic is due to coulomb friction").
+
+    Returns
+    -------
+    dict
+        ``coulomb_N_s_per_m`` and ``quadratic_N_s_per_m`` per line (NaN where stuck).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.stochastic import spectra
+    >>> from suspension_lib.stochastic.linearization import damping_parts, linearize
+    >>> system = params.load("stochastic").system
+    >>> parts = damping_parts(linearize(system, spectra.load("field"), "DHLFM"), system)
+    >>> sorted(parts), parts["coulomb_N_s_per_m"].shape
+    (['coulomb_N_s_per_m', 'quadratic_N_s_per_m'], (40,))
+    """
+    terms = NonlinearTerms.from_params(params)
+    rule = energy_damping if result.method.endswith("EM") else force_damping
+    w = 2.0 * math.pi * result.frequencies_hz
+    z = result.rms_displacement_m / RMS_FACTOR
+    moving = z > 0.0
+    zz = np.where(moving, z, 1.0)
+    coulomb = np.where(moving, rule(w, zz, coulomb_N=terms.coulomb_N), np.nan)
+    quadratic = np.where(moving, rule(w, zz, quadratic_kg_per_m=terms.quadratic_kg_per_m), np.nan)
+    return {"coulomb_N_s_per_m": coulomb, "quadratic_N_s_per_m": quadratic}
+
+
+def energy_residual(result: LinearizationResult, params: SystemParams) -> np.ndarray:
+    """Per line, ``|c − c_E(Z)|/c_E(Z)`` of a DHLEM result (§7.5.1: "the error (based on energy
+    difference) is reduced to zero").
+
+    ``c_E`` is :func:`energy_damping` at the line's own relative amplitude ``Z = √2 z_rms``:
+    zero means the linear damper dissipates per cycle exactly the energy of the nonlinear
+    one. NaN at lines that do not move (stuck).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.stochastic import spectra
+    >>> from suspension_lib.stochastic.linearization import energy_residual, linearize
+    >>> system = params.load("stochastic").system
+    >>> r = energy_residual(linearize(system, spectra.load("field"), "DHLEM"), system)
+    >>> bool(np.nanmax(r) < 1e-9)
+    True
+    """
+    terms = NonlinearTerms.from_params(apply_case(params, result.case))
+    w = 2.0 * math.pi * result.frequencies_hz
+    z = result.rms_displacement_m / RMS_FACTOR
+    c = result.equivalent_damping_N_s_per_m
+    ok = (z > 0.0) & np.isfinite(c)
+    zz = np.where(ok, z, 1.0)
+    ce = energy_damping(w, zz, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m)
+    return np.where(ok, np.abs(c - ce) / ce, np.nan)
+
+
 def with_tolerances(tol: Tolerances, **changes: Any) -> Tolerances:
     """A copy of ``tol`` with some fields changed.
 
@@ -1146,11 +1347,14 @@ __all__ = [
     "apply_case",
     "case_name",
     "case_switches",
+    "damping_parts",
+    "energy_residual",
     "energy_damping",
     "energy_stiffness",
     "force_damping",
     "force_stiffness",
     "gaussian_equivalent_damping",
+    "laboratory_dhlfm",
     "linear_response",
     "linearize",
     "linearize_all",
