@@ -868,3 +868,35 @@ def degenerate_optimum(
     if objective is not None and initial and abs(objective) < 1e-3 * abs(initial):
         why.append(f"objective {objective:.3g} ≈ 0 (initial {initial:.3g})")
     return bool(why), "; ".join(why)
+
+
+def claims_frame(claims: Iterable[Claim]) -> Any:
+    """A chapter's scorecard rows as a table (pandas ``DataFrame``) for the notebook's output.
+
+    Columns: ``id``, ``kind`` (with degenerate / beyond the thesis), ``thesis``, ``ours``
+    (4 significant digits with the unit, yes/no, or —), ``tolerance`` and ``verdict``.
+
+    Examples
+    --------
+    >>> from suspension_lib.reproduction.scorecard import Claim, claims_frame
+    >>> df = claims_frame([Claim("fig4.6/hydraulic_stop_velocity", "stop", 2.8, 2.9, "m/s")])
+    >>> df.iloc[0][["kind", "thesis", "ours", "verdict"]].tolist()
+    ['prediction', '2.8 m/s', '2.9 m/s', 'reproduced']
+    >>> df.loc[0, "tolerance"]
+    '±0.2 m/s + ±0.05 (printed)'
+    """
+    import pandas as pd
+
+    return pd.DataFrame(
+        [
+            {
+                "id": c.id,
+                "kind": _kind_label(c),
+                "thesis": _fmt(c.thesis, c.unit),
+                "ours": _fmt(c.reproduced, c.unit),
+                "tolerance": _tolerance(c),
+                "verdict": c.verdict,
+            }
+            for c in claims
+        ]
+    )
