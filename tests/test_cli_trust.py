@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -157,6 +158,22 @@ def test_max_nfev_is_an_upper_bound(capsys):
                          "--max-nfev", "12", "--json")  # fmt: skip
     doc = strict_json(out)
     assert doc["nfev"] <= 12, doc
+
+
+def test_a_budget_that_stops_the_search_is_a_warning(capsys):
+    code, out, err = run(capsys, "optimize", "frequency", "optf", "--max-nfev", "1", "--json")
+    assert code == 0, err
+    doc = strict_json(out)
+    assert doc["nfev"] == 0 and doc["factors"]["k"] == 1.0  # the starting design only
+    assert any(w.startswith("budget: the search used all of --max-nfev 1") for w in doc["warnings"])
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
+def test_curve_csv_where_no_file_can_be_created_is_one_line_exit_2(capsys):
+    # /proc refuses new files even to root, for whom os.access says "writable"
+    args = ["damper", "fork", "--amplitude-mm", "50", "--frequency-hz", "1"]
+    line = one_line_error(*run(capsys, *args, "--curve-csv", "/proc/curve.csv"))
+    assert "/proc/curve.csv: the folder /proc of --curve-csv is not writable" in line
 
 
 def test_degenerate_optimum_is_flagged():

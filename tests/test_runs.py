@@ -94,6 +94,13 @@ def test_out_must_be_a_folder(tmp_path):
     assert target.read_text() == "keep"
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc")
+def test_out_where_nothing_can_be_created_is_one_line_exit_2(tmp_path):
+    # /proc refuses new files even to root, for whom os.access says "writable"
+    one_line(cli("run", "ch2", "--out", "/proc/suspension-run", cwd=tmp_path), 2,
+             "/proc/suspension-run: cannot create the output folder there")  # fmt: skip
+
+
 def test_user_set_without_the_alternative_says_what_to_pass(tmp_path):
     done = cli("params", "new", "heavy", "--from", "optt", "--set", "mass_kg=35",
                "--out", "heavy.yaml", cwd=tmp_path)  # fmt: skip
@@ -110,6 +117,7 @@ def test_rerun_records_what_it_used_and_compares_with_the_book(tmp_path):
                cwd=tmp_path)  # fmt: skip
     assert done.returncode == 0, done.stderr
     assert "TCP without encryption" not in done.stderr
+    assert "Your element with mimetype" not in done.stderr  # nbconvert on glue's outputs
     assert "ch2: " in done.stdout and " changed" in done.stdout
     doc = json.loads((tmp_path / "o" / "results.json").read_text())
     run = doc["run"]

@@ -114,3 +114,18 @@ def test_binary_folder_and_special_files_are_one_line_errors(tmp_path, capsys):
         assert main(["params", "show", str(target)]) == 2
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_hand_edited_listing_value_points_to_params_new(tmp_path, capsys):
+    """The issue's case: copying optt.yaml and changing the mass is refused (the listing
+    expression still gives the old mass); the message says how to make the set instead."""
+    text = params.resolve_set_path("optt").read_text(encoding="utf-8")
+    start = text.index("\n  mass_kg:\n")
+    at = text.index("value:", start)
+    edited = tmp_path / "copy.yaml"
+    edited.write_text(text[:at] + "value: 35.0" + text[text.index("\n", at) :], encoding="utf-8")
+    assert main(["params", "check", str(edited)]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1
+    assert "mass_kg: stored SI value 35 disagrees with the listing expression" in err
+    assert "suspension params new NAME --from SET --set mass_kg=VALUE --out FILE" in err

@@ -103,6 +103,11 @@ def cmd_optimize(args: argparse.Namespace) -> int:
             bar.close()
     factors = {k: opt.factors[k] for k in variables}
     warnings += degenerate_warnings(factors)
+    if opt.nfev + 1 >= args.max_nfev:  # the starting design is one evaluation of the budget
+        warnings.append(
+            f"budget: the search used all of --max-nfev {args.max_nfev} evaluations and may "
+            "have stopped before it converged (raise --max-nfev)"
+        )
     if not opt.feasible:
         warnings.append("infeasible: the optimum breaks a constraint of the listing (CONST)")
     out = {

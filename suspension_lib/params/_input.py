@@ -60,9 +60,46 @@ def check_output_file(path: str | Path, what: str = "--out", force: bool = True)
     folder = target.parent if str(target.parent) else Path(".")
     if not folder.is_dir():
         raise ParameterError(f"{path}: the folder {folder} of {what} does not exist")
-    if not os.access(folder, os.W_OK):
-        raise ParameterError(f"{path}: the folder {folder} of {what} is not writable")
+    reason = unwritable_folder(folder)
+    if reason:
+        raise ParameterError(f"{path}: the folder {folder} of {what} is not writable ({reason})")
     return target
+
+
+def unwritable_folder(folder: str | Path) -> str | None:
+    """Why a file cannot be created in an existing folder, or ``None`` when it can.
+
+    ``os.access`` answers "writable" to root for any folder, ``/proc`` included, so the
+    folder is probed by creating (and removing) an empty file in it.
+
+    Parameters
+    ----------
+    folder : str or Path
+        An existing folder.
+
+    Returns
+    -------
+    str or None
+        The operating system's reason, e.g. ``"No such file or directory"``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> unwritable_folder(tempfile.mkdtemp()) is None
+    True
+    >>> unwritable_folder("/proc/self")  # doctest: +ELLIPSIS
+    '...'
+    """
+    import tempfile
+
+    if not os.access(folder, os.W_OK | os.X_OK):
+        return "permission denied"
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".suspension-probe-"):
+            pass
+    except OSError as exc:
+        return exc.strerror or type(exc).__name__
+    return None
 
 
 def read_text_file(path: str | Path, what: str = "parameter file") -> str:

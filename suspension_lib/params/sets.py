@@ -700,7 +700,9 @@ def _check_listing_value(
     if not math.isclose(value, expected, rel_tol=LISTING_CHECK_RTOL, abs_tol=1e-300):
         raise ParameterError(
             f"{key}: stored SI value {value:.7g} disagrees with the listing expression "
-            f"{prov.us_expression} [{prov.us_unit}] = {expected:.7g}"
+            f"{prov.us_expression} [{prov.us_unit}] = {expected:.7g}; to change a listing "
+            f"value, write your own set: suspension params new NAME --from SET "
+            f"--set {key}=VALUE --out FILE"
         )
 
 

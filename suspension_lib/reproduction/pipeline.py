@@ -16,15 +16,17 @@ import os
 import shutil
 import subprocess
 import sys
+import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from suspension_lib._resources import book_dir, checkout_root, require_checkout
+from suspension_lib.params._input import unwritable_folder
 from suspension_lib.reproduction import chapters as chapters_mod
 from suspension_lib.reproduction.chapters import Chapter, notebook_parameters, source_digest
 from suspension_lib.reproduction.runs import ChapterFailed, check_inputs, dumps_strict, run_record
-from suspension_lib.reproduction.scorecard import render_markdown, results_dir
+from suspension_lib.reproduction.scorecard import RESULTS_DIR_ENV, render_markdown, results_dir
 
 KERNEL_NAME = "python3"
 #: Metadata key in an executed notebook recording what it was executed from.
@@ -355,8 +357,9 @@ def _prepare_out_dir(out_dir: Path) -> Path:
     if out.is_dir() and any(p.name != FAILED_DIR for p in out.iterdir()):
         raise PipelineError(f"{out_dir}: output folder exists and is not empty")
     parent = next((p for p in (out, *out.parents) if p.exists()), None)
-    if parent is None or not parent.is_dir() or not os.access(parent, os.W_OK | os.X_OK):
-        raise PipelineError(f"{out_dir}: cannot create the output folder there (not writable)")
+    reason = "not a folder" if parent is None or not parent.is_dir() else unwritable_folder(parent)
+    if reason:
+        raise PipelineError(f"{out_dir}: cannot create the output folder there ({reason})")
     return out
 
 
@@ -445,12 +448,20 @@ def run_chapter(
     except papermill.PapermillExecutionError as exc:
         raise _failure(exc, out, notebook) from None
     results = out / "results.json"
-    if results.is_file():
-        document = json.loads(results.read_text(encoding="utf-8"))
-        document["run"] = run_record(chapter, params)
-        tmp = results.with_suffix(".json.tmp")
-        tmp.write_text(dumps_strict(document) + "\n", encoding="utf-8")
-        os.replace(tmp, results)
+    if not results.is_file():
+        raise ChapterFailed(
+            f"{chapter.stem} wrote no {results.name} in {out}"
+            + (
+                f" ({RESULTS_DIR_ENV} is set: unset it for a rerun)"
+                if os.environ.get(RESULTS_DIR_ENV)
+                else ""
+            )
+        )
+    document = json.loads(results.read_text(encoding="utf-8"))
+    document["run"] = run_record(chapter, params)
+    tmp = results.with_suffix(".json.tmp")
+    tmp.write_text(dumps_strict(document) + "\n", encoding="utf-8")
+    os.replace(tmp, results)
     html = render_html(notebook)
     return {"notebook": notebook, "html": html, "results": results}
 
@@ -476,7 +487,13 @@ def render_html(notebook: Path) -> Path:
     exporter.mathjax_url = ""  # no script from outside; math stays as TeX source
     exporter.require_js_url = ""
     exporter.jquery_url = ""
-    body, _ = exporter.from_notebook_node(nbformat.read(notebook, as_version=4))
+    with warnings.catch_warnings():
+        # glue's papermill.record outputs have no HTML form; the glued value is shown where
+        # the book uses it, so nbconvert's "not able to be represented" is no news to a user.
+        warnings.filterwarnings(
+            "ignore", message="Your element with mimetype", category=UserWarning
+        )
+        body, _ = exporter.from_notebook_node(nbformat.read(notebook, as_version=4))
     html = notebook.with_suffix(".html")
     html.write_text(body, encoding="utf-8")
     return html
