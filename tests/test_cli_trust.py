@@ -223,3 +223,19 @@ def test_property_exit_0_with_strict_json_or_exit_2_with_one_line(
         assert isinstance(doc["warnings"], list)
         if code == 1:
             assert any(w.startswith("not converged") for w in doc["warnings"])
+
+
+def test_stochastic_warns_on_its_own_values_and_on_lines_past_the_travel(capsys, tmp_path):
+    """A spectrum of 1e6 (m/s²)² per line drives SM50's lines far past the travel; --set
+    values are the ones checked for plausibility (they were once ignored)."""
+    spectrum = tmp_path / "loud.csv"
+    lines = "".join(f"{0.5 * i:g},1e6\n" for i in range(1, 41))
+    spectrum.write_text("frequency_hz,ms_acceleration_m2_per_s4\n" + lines)
+    args = ["stochastic", "stochastic", "--method", "SLEM", "--case", "coulomb", "--json"]
+    code, out, err = run(capsys, *args, "--spectrum", str(spectrum))
+    assert code == 0, err
+    doc = strict_json(out)
+    assert any(w.startswith("travel: max |z|") and "(SM50 lines)" in w for w in doc["warnings"])
+    code, out, err = run(capsys, *args, "--spectrum", "white", "--set", "mass_kg=28800")
+    assert code == 0, err
+    assert any("grams typed as kg" in w for w in strict_json(out)["warnings"])

@@ -34,6 +34,14 @@ METHOD_CHOICES: tuple[str, ...] = ("all", "SLEM", "HLEM", "DHLEM", "SLFM", "HLFM
 CASE_CHOICES: tuple[str, ...] = ("all", "coulomb", "quadratic", "coulomb_quadratic")
 
 
+def _load_set(name: str, assignments: list[str] | tuple[str, ...] = ()) -> params.ParameterSet:
+    pset = params.load(name)
+    changes = params.parse_assignments(list(assignments))
+    if changes:
+        pset = pset.with_values(changes, reason="--set on the command line")
+    return pset
+
+
 def run(
     name: str,
     spectrum: str,
@@ -48,7 +56,6 @@ def run(
     ParameterError
         Unknown set, spectrum, method or case, or a bad ``--set``.
     """
-    from suspension_lib import params
     from suspension_lib.stochastic import errors, linearization, spectra
     from suspension_lib.stochastic import sm50 as truth
 
@@ -56,10 +63,7 @@ def run(
         raise ParameterError(f"method: must be one of {', '.join(METHOD_CHOICES)} (got {method!r})")
     if case not in CASE_CHOICES:
         raise ParameterError(f"case: must be one of {', '.join(CASE_CHOICES)} (got {case!r})")
-    pset = params.load(name)
-    changes = params.parse_assignments(list(assignments))
-    if changes:
-        pset = pset.with_values(changes, reason="--set on the command line")
+    pset = _load_set(name, assignments)
     spec = spectra.load(spectrum)
     methods = linearization.METHODS if method == "all" else (method,)
     sm50 = truth.true_response(pset.system, spec, case)
@@ -95,10 +99,17 @@ def run(
 
 def cmd_stochastic(args: argparse.Namespace) -> int:
     """Print the result of :func:`run` (JSON with ``--json``, else a short table)."""
+    import numpy as np
+
+    from suspension_lib.model.checks import travel_warnings
     from suspension_lib.params.limits import plausibility_warnings
 
     out = run(args.name, args.spectrum, args.method, args.case, args.set)
-    warnings = list(plausibility_warnings(params.load(args.name).system))
+    system = _load_set(args.name, args.set).system  # the values run, --set included
+    warnings = list(plausibility_warnings(system))
+    # Each SM50 line is a harmonic steady state: its max |z| is √2 × its rms.
+    peak_z_m = np.sqrt(2.0) * np.asarray(out["true"]["rms_displacement"], dtype=float)
+    warnings += travel_warnings(system, peak_z_m, " (SM50 lines)")
     if args.json:
         emit(out, True, warnings)
         return 0
