@@ -173,7 +173,8 @@ def test_curve_csv_where_no_file_can_be_created_is_one_line_exit_2(capsys):
     # /proc refuses new files even to root, for whom os.access says "writable"
     args = ["damper", "fork", "--amplitude-mm", "50", "--frequency-hz", "1"]
     line = one_line_error(*run(capsys, *args, "--curve-csv", "/proc/curve.csv"))
-    assert "/proc/curve.csv: the folder /proc of --curve-csv is not writable" in line
+    assert line.endswith("/proc/curve.csv: cannot write there (No such file or directory); give "
+                         "another --curve-csv")  # fmt: skip
 
 
 def test_degenerate_optimum_is_flagged():

@@ -62,7 +62,7 @@ def check_output_file(path: str | Path, what: str = "--out", force: bool = True)
         raise ParameterError(f"{path}: the folder {folder} of {what} does not exist")
     reason = unwritable_folder(folder)
     if reason:
-        raise ParameterError(f"{path}: the folder {folder} of {what} is not writable ({reason})")
+        raise ParameterError(f"{path}: cannot write there ({reason}); give another {what}")
     return target
 
 
