@@ -163,3 +163,13 @@ def test_compare_finds_a_changed_value(tmp_path):
 def test_compare_refuses_what_is_not_a_results_file(tmp_path):
     with pytest.raises(runs.ParameterError, match="no results.json"):
         runs.compare(tmp_path)
+
+
+def test_a_run_without_results_fails_loudly(tmp_path, monkeypatch):
+    """A notebook that wrote no results.json (e.g. SUSPENSION_RESULTS_DIR redirected it) is a
+    failure, not a run whose ``results`` path does not exist."""
+    from suspension_lib.reproduction import pipeline
+
+    monkeypatch.setattr(pipeline, "execute_chapter", lambda *args, **kwargs: None)
+    with pytest.raises(runs.ChapterFailed, match="wrote no results.json .*SUSPENSION_RESULTS_DIR"):
+        pipeline.run_chapter(chapters.get("ch2"), {}, out_dir=tmp_path / "o")
