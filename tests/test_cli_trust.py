@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -159,6 +160,23 @@ def test_max_nfev_is_an_upper_bound(capsys):
     assert doc["nfev"] <= 12, doc
 
 
+def test_a_budget_that_stops_the_search_is_a_warning(capsys):
+    code, out, err = run(capsys, "optimize", "frequency", "optf", "--max-nfev", "1", "--json")
+    assert code == 0, err
+    doc = strict_json(out)
+    assert doc["nfev"] == 0 and doc["factors"]["k"] == 1.0  # the starting design only
+    assert any(w.startswith("budget: the search used all of --max-nfev 1") for w in doc["warnings"])
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux /proc")
+def test_curve_csv_where_no_file_can_be_created_is_one_line_exit_2(capsys):
+    # /proc refuses new files even to root, for whom os.access says "writable"
+    args = ["damper", "fork", "--amplitude-mm", "50", "--frequency-hz", "1"]
+    line = one_line_error(*run(capsys, *args, "--curve-csv", "/proc/curve.csv"))
+    assert line.endswith("/proc/curve.csv: cannot write there (No such file or directory); give "
+                         "another --curve-csv")  # fmt: skip
+
+
 def test_degenerate_optimum_is_flagged():
     from suspension_lib.cli.optimize import degenerate_warnings
 
@@ -206,3 +224,19 @@ def test_property_exit_0_with_strict_json_or_exit_2_with_one_line(
         assert isinstance(doc["warnings"], list)
         if code == 1:
             assert any(w.startswith("not converged") for w in doc["warnings"])
+
+
+def test_stochastic_warns_on_its_own_values_and_on_lines_past_the_travel(capsys, tmp_path):
+    """A spectrum of 1e6 (m/s²)² per line drives SM50's lines far past the travel; --set
+    values are the ones checked for plausibility (they were once ignored)."""
+    spectrum = tmp_path / "loud.csv"
+    lines = "".join(f"{0.5 * i:g},1e6\n" for i in range(1, 41))
+    spectrum.write_text("frequency_hz,ms_acceleration_m2_per_s4\n" + lines)
+    args = ["stochastic", "stochastic", "--method", "SLEM", "--case", "coulomb", "--json"]
+    code, out, err = run(capsys, *args, "--spectrum", str(spectrum))
+    assert code == 0, err
+    doc = strict_json(out)
+    assert any(w.startswith("travel: max |z|") and "(SM50 lines)" in w for w in doc["warnings"])
+    code, out, err = run(capsys, *args, "--spectrum", "white", "--set", "mass_kg=28800")
+    assert code == 0, err
+    assert any("grams typed as kg" in w for w in strict_json(out)["warnings"])

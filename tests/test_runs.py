@@ -94,6 +94,13 @@ def test_out_must_be_a_folder(tmp_path):
     assert target.read_text() == "keep"
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux /proc")
+def test_out_where_nothing_can_be_created_is_one_line_exit_2(tmp_path):
+    # /proc refuses new files even to root, for whom os.access says "writable"
+    one_line(cli("run", "ch2", "--out", "/proc/suspension-run", cwd=tmp_path), 2,
+             "/proc/suspension-run: cannot create the output folder there")  # fmt: skip
+
+
 def test_user_set_without_the_alternative_says_what_to_pass(tmp_path):
     done = cli("params", "new", "heavy", "--from", "optt", "--set", "mass_kg=35",
                "--out", "heavy.yaml", cwd=tmp_path)  # fmt: skip
@@ -110,6 +117,7 @@ def test_rerun_records_what_it_used_and_compares_with_the_book(tmp_path):
                cwd=tmp_path)  # fmt: skip
     assert done.returncode == 0, done.stderr
     assert "TCP without encryption" not in done.stderr
+    assert "Your element with mimetype" not in done.stderr  # nbconvert on glue's outputs
     assert "ch2: " in done.stdout and " changed" in done.stdout
     doc = json.loads((tmp_path / "o" / "results.json").read_text())
     run = doc["run"]
@@ -155,3 +163,13 @@ def test_compare_finds_a_changed_value(tmp_path):
 def test_compare_refuses_what_is_not_a_results_file(tmp_path):
     with pytest.raises(runs.ParameterError, match="no results.json"):
         runs.compare(tmp_path)
+
+
+def test_a_run_without_results_fails_loudly(tmp_path, monkeypatch):
+    """A notebook that wrote no results.json (e.g. SUSPENSION_RESULTS_DIR redirected it) is a
+    failure, not a run whose ``results`` path does not exist."""
+    from suspension_lib.reproduction import pipeline
+
+    monkeypatch.setattr(pipeline, "execute_chapter", lambda *args, **kwargs: None)
+    with pytest.raises(runs.ChapterFailed, match="wrote no results.json .*SUSPENSION_RESULTS_DIR"):
+        pipeline.run_chapter(chapters.get("ch2"), {}, out_dir=tmp_path / "o")
