@@ -173,3 +173,19 @@ def test_a_run_without_results_fails_loudly(tmp_path, monkeypatch):
     monkeypatch.setattr(pipeline, "execute_chapter", lambda *args, **kwargs: None)
     with pytest.raises(runs.ChapterFailed, match="wrote no results.json .*SUSPENSION_RESULTS_DIR"):
         pipeline.run_chapter(chapters.get("ch2"), {}, out_dir=tmp_path / "o")
+
+
+def test_every_set_parameter_of_a_chapter_is_checked_before_the_kernel():
+    # ch3's physical damper sets are checked like the thesis's: a bad name is one line.
+    ch3 = chapters.get("ch3")
+    defaults = chapters.notebook_parameters(ch3)
+    for name in ch3.sets:
+        assert name in defaults, f"{name} is not a parameter of {ch3.stem}"
+    with pytest.raises(runs.ParameterError, match="shock_physical_set: zzz"):
+        runs.check_inputs(ch3, {"shock_physical_set": "zzz"})
+    # every notebook parameter named *_set or *_sets is declared in its chapter's spec
+    for chapter in chapters.CHAPTERS:
+        if not chapter.available:
+            continue
+        named = {k for k in chapters.notebook_parameters(chapter) if k.endswith(("_set", "_sets"))}
+        assert named <= set(chapter.sets), (chapter.key, named - set(chapter.sets))

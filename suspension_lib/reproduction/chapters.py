@@ -30,8 +30,9 @@ class Chapter:
         (part of the staleness check of the published notebook).
     sets : dict of str to str
         Notebook parameters that name a parameter set, and its kind (``"system"``,
-        ``"fork"``, ``"shock"``, ``"spectrum"``): ``suspension run`` loads each before it starts
-        a kernel, so a bad name or file is one line and nothing runs.
+        ``"fork"``, ``"shock"``, ``"fork-physical"``, ``"shock-physical"``, ``"spectrum"``):
+        ``suspension run`` loads each before it starts a kernel, so a bad name or file is one
+        line and nothing runs.
     alternatives : dict of str to (str, str)
         Notebook parameters that name an alternative (``""``: none), with the parameter of
         the set it applies to and the key: ``{"time_mass_alternative": ("time_set",
@@ -133,7 +134,12 @@ CHAPTERS: tuple[Chapter, ...] = (
         "Damper models",
         3,
         ("dampers", "thesis"),
-        sets={"fork_set": "fork", "shock_set": "shock"},
+        sets={
+            "fork_set": "fork",
+            "shock_set": "shock",
+            "fork_physical_set": "fork-physical",
+            "shock_physical_set": "shock-physical",
+        },
     ),
     Chapter(
         "ch4",

@@ -58,6 +58,12 @@ def _load(kind: str, value: str) -> Any:
         from suspension_lib.dampers import ForkDamperParams, ShockParams, load_damper_set
 
         return load_damper_set(value, ForkDamperParams if kind == "fork" else ShockParams)
+    if kind in ("fork-physical", "shock-physical"):
+        from suspension_lib.dampers import load_damper_set
+        from suspension_lib.dampers.physical import PhysicalForkParams, PhysicalShockParams
+
+        cls = PhysicalForkParams if kind == "fork-physical" else PhysicalShockParams
+        return load_damper_set(value, cls)
     if kind == "spectrum":
         from suspension_lib.stochastic import spectra
 
