@@ -62,6 +62,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
+from suspension_lib.model._cache import njit_cached
 from suspension_lib.model._engine import MODE_THESIS, _accel, _rk4
 from suspension_lib.model.forces import stop_engaged
 from suspension_lib.params import ParameterError, SystemParams
@@ -208,7 +209,7 @@ def _base_motion(amp, omega, phase, t):
     return ydd, yd
 
 
-@njit
+@njit_cached()
 def _integrate(p, amp, omega, phase, h, n_skip, n_rec):  # pragma: no cover - compiled
     """RK4 from z = ż = 0; records ẍ and z at every step after ``n_skip`` steps."""
     xdd = np.empty(n_rec)
