@@ -436,6 +436,14 @@ class FirstStrokeResult:
         ``m v²/2``, J: what the stroke must store and dissipate.
     peak_force_N, peak_force_travel_m, max_travel_m : ndarray
         ``F_p``, the travel z at which it occurs, and the travel at the stroke end.
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.performance.indices import first_stroke
+    >>> r = first_stroke(params.load("optt").system, [2.0])
+    >>> r.velocities_m_per_s.tolist(), bool(r.energy_mismatch[0] < 1e-3)
+    ([2.0], True)
     """
 
     velocities_m_per_s: np.ndarray
