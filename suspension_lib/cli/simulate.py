@@ -91,6 +91,8 @@ def cmd_simulate_steady(args: argparse.Namespace) -> int:
         "stuck": bool(res.stuck),
         "converged": bool(res.converged),
         "periods": int(res.periods),
+        "status": res.status,
+        "event_time_s": res.event_time_s,
     }
     out.update(_physical_fields(res))
     emit(out, args.json, warnings)
@@ -111,6 +113,8 @@ def cmd_simulate_step(args: argparse.Namespace) -> int:
         "travel_limit_m": float(pset.system.max_travel_m),
         "it_percent": float(res.it_percent),
         "it_limit_percent": float(res.it_limit_percent),
+        "status": res.status,
+        "event_time_s": res.event_time_s,
     }
     out.update(_physical_fields(res))
     emit(out, args.json, warnings)

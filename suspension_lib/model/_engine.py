@@ -78,6 +78,7 @@ from suspension_lib.model.forces import (
     Q_KT,
     Q_MU,
     Q_TWO,
+    air_exhaustion_travel,
     guide_friction,
     held_seal_force,
     non_friction_force,
@@ -111,14 +112,36 @@ EVENT_AT_START_FRACTION: float = 1e-14
 #: Relative offset that puts z just below Z_c when the hydraulic stop disengages: a few
 #: units in the last place of Z_c (ulp(1) ≈ 2.2e-16), so that ``z < Z_c`` holds exactly.
 STOP_EXIT_OFFSET: float = 1e-15
+#: Relative gap ``(z_ex − z)/z_ex`` below which a run approaching the air's exhaustion is
+#: stopped: the sub-steps toward z_ex (each ending where an RK4 stage first reaches it) are
+#: repeated, within the events allowed in one step, until the end of one is this close.
+EXHAUSTION_GAP: float = 1e-9
 #: Slack when counting the steps of a step response, ``ceil(t_max/h - slack)``: a t_max that
 #: is a whole number of steps up to rounding (0.3/0.001 = 300.00000000000006) gives that
 #: number, not one more.
 STEP_COUNT_SLACK: float = 1e-9
 
+#: Status of a run: integrated to its end.
+STATUS_OK: int = 0
+#: Status of a run: stopped where the air column is exhausted (z reaches
+#: :func:`~suspension_lib.model.forces.air_exhaustion_travel`, ≈ V0/A).
+STATUS_AIR_EXHAUSTED: int = 1
+#: Status names, indexed by the status codes.
+STATUS_NAMES: tuple[str, ...] = ("ok", "air_exhausted")
+
 # Columns of the harmonic-grid output array.
-OUT_TR, OUT_REL_AMP, OUT_STUCK, OUT_PERIODS, OUT_CONVERGED, OUT_EVALS, OUT_MAX_Z = range(7)
-N_OUT: int = 7
+(
+    OUT_TR,
+    OUT_REL_AMP,
+    OUT_STUCK,
+    OUT_PERIODS,
+    OUT_CONVERGED,
+    OUT_EVALS,
+    OUT_MAX_Z,
+    OUT_STATUS,
+    OUT_EVENT_T,
+) = range(9)
+N_OUT: int = 9
 # Rows of the harmonic trajectory record.
 REC_T, REC_Z, REC_ZD, REC_XD, REC_XDD = range(5)
 # Columns of the step output array.
@@ -129,8 +152,10 @@ REC_T, REC_Z, REC_ZD, REC_XD, REC_XDD = range(5)
     STEP_ENDED,
     STEP_EVALS,
     STEP_SAMPLES,
-) = range(6)
-N_STEP_OUT: int = 6
+    STEP_STATUS,
+    STEP_EVENT_T,
+) = range(8)
+N_STEP_OUT: int = 8
 # Rows of the step trajectory record.
 SREC_T, SREC_Z, SREC_ZD, SREC_FORCE = range(4)
 
@@ -156,8 +181,10 @@ def _accel(p, mode, s, stop, z, zd, ydd, yd):
 
 
 @njit
-def _rk4(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
-    """One classical RK4 step of length h; returns z, ż and z̈ at the end (4 evaluations).
+def _rk4_reach(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
+    """One classical RK4 step of length h (4 evaluations): z, ż and z̈ at its end, and the
+    largest z at which a stage evaluated the force (the stages' reach, for the air's
+    exhaustion).
 
     The stages run in a loop so that the force kernel is compiled (inlined) once.
     """
@@ -169,6 +196,7 @@ def _rk4(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
     zz = z
     vv = zd
     acc = a0
+    reach = z
     for st in range(4):
         if st < 2:
             c = hh
@@ -184,6 +212,8 @@ def _rk4(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
         else:
             zz = z + h / 6.0 * sz
             vv = zd + h / 6.0 * sv
+        if zz > reach:
+            reach = zz
         acc = _accel_inline(p, mode, s, stop, zz, vv, bydd, byd)
         if st < 3:
             w = 2.0 if st < 2 else 1.0
@@ -191,6 +221,13 @@ def _rk4(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
             kv = acc
             sz += w * vv
             sv += w * acc
+    return zz, vv, acc, reach
+
+
+@njit
+def _rk4(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
+    """One classical RK4 step of length h; returns z, ż and z̈ at the end (4 evaluations)."""
+    zz, vv, acc, _reach = _rk4_reach(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e)
     return zz, vv, acc
 
 
@@ -317,6 +354,22 @@ def _seal_holds(t, args):
 _bisect_breakaway = _bisection(_seal_holds)
 
 
+@njit
+def _air_left(length, args):
+    """Whether an RK4 step of ``length`` keeps every stage short of the air's exhaustion.
+
+    ``args = (p, mode, s, stop, z, ż, z̈, t, exc, z_ex)``, the state at the step's start t.
+    """
+    p, mode, s, stop, z, zd, a, t, exc, zex = args
+    bm_ydd, bm_yd = _base(exc[0], exc[1], exc[2], t + 0.5 * length)
+    be_ydd, be_yd = _base(exc[0], exc[1], exc[2], t + length)
+    reach = _rk4_reach(p, mode, s, stop, z, zd, a, length, bm_ydd, bm_yd, be_ydd, be_yd)[3]
+    return reach < zex
+
+
+_bisect_air = _bisection(_air_left)
+
+
 # --- one step -----------------------------------------------------------------------------------
 
 
@@ -347,6 +400,13 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
     extrema (see :func:`_track`) and, in ext[4], the largest |ẍ| at an event (the right
     limit after a regime change); the extrema are only updated when ``track`` is true.
 
+    Air exhaustion: when a stage of the step would evaluate the force at or past
+    ``z_ex`` (:func:`~suspension_lib.model.forces.air_exhaustion_travel`), the longest step
+    whose stages stay short of it is located by :func:`_bisection` on the step length, the
+    step ends there (its other events still handled) and its end time is written into
+    ext[5]; the caller stops the run. The floored volume of the kernel is never integrated
+    through (only within the bisection's 2^-60 of the step).
+
     Returns the state at t0 + h, the force evaluations used, and whether any part of the
     step slipped.
     """
@@ -362,7 +422,11 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
     fs_max = p[I_SEAL]
     b_ydd0 = ydd0
     b_yd0 = yd0
-    for _ in range(MAX_EVENTS_PER_STEP + 1):
+    zex = air_exhaustion_travel(p)
+    exhausted = False  # the current sub-step ends at the air's exhaustion
+    approached = False  # ... or some earlier one of this step did
+    t_ex = -np.inf  # start of the sub-step already shortened to the exhaustion
+    for it in range(MAX_EVENTS_PER_STEP + 1):
         hs = t_end - t
         if hs <= 0.0:
             break
@@ -375,6 +439,8 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
             # Exact motion with the base: ż = 0, z fixed. Does the seal still hold at the end?
             if abs(held_seal_force(p, z, be_ydd, be_yd, stop)) <= fs_max:
                 _track(track, ext, z, 0.0, 0.0, z, 0.0, 0.0, b_yd0, b_ydd0, be_yd, be_ydd, hs)
+                if exhausted:
+                    ext[5] = t_end
                 return (z, 0.0, 0.0, stop, True, s), evals, slipped
             # Breakaway inside the step: where the analytic holding force exceeds F_coul1.
             te = _bisect_breakaway(t, t_end, (p, z, stop, exc))
@@ -391,8 +457,21 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
             b_ydd0, b_yd0 = eydd, eyd
             full = False
             continue
-        z1, zd1, a1 = _rk4(p, mode, s, stop, z, zd, a, hs, bm_ydd, bm_yd, be_ydd, be_yd)
+        z1, zd1, a1, reach = _rk4_reach(
+            p, mode, s, stop, z, zd, a, hs, bm_ydd, bm_yd, be_ydd, be_yd
+        )
         evals += 4
+        if reach >= zex and t != t_ex:
+            # The air column would be used up inside this sub-step: end the step there.
+            length = _bisect_air(0.0, hs, (p, mode, s, stop, z, zd, a, t, exc, zex))
+            evals += 4 * BISECTION_ITERATIONS
+            t_ex = t
+            t_end = t + length
+            ydd_e, yd_e = _base(amp, omega, vb, t_end)
+            exhausted = True
+            approached = True
+            full = False
+            continue
         kind = 0
         u = 1.0
         if mode == MODE_KARNOPP and s * zd1 <= 0.0:
@@ -411,6 +490,19 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
                 zd1 = 0.0
                 a1 = 0.0
             _track(track, ext, z, zd, a, z1, zd1, a1, b_yd0, b_ydd0, be_yd, be_ydd, hs)
+            if exhausted:
+                if not stuck and zex - z1 > EXHAUSTION_GAP * zex and it + 2 <= MAX_EVENTS_PER_STEP:
+                    # The stages reached z_ex, the step's end not yet: go on toward the event
+                    # from there (the gap shrinks at every such sub-step).
+                    z, zd, a = z1, zd1, a1
+                    t = t_end
+                    b_ydd0, b_yd0 = be_ydd, be_yd
+                    t_end = t0 + h
+                    ydd_e, yd_e = base[4], base[5]
+                    exhausted = False
+                    full = False
+                    continue
+                ext[5] = t_end
             return (z1, zd1, a1, stop, stuck, s), evals, slipped
         # An event at t + u·hs: land on it with an RK4 sub-step of that length.
         te = t + u * hs
@@ -447,6 +539,10 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
         b_ydd0, b_yd0 = eydd, eyd
         full = False
     # Safeguard: too many events in one step; take the rest without event handling.
+    if approached:
+        # ... but never past the air's exhaustion: stop where the step has got to.
+        ext[5] = t
+        return (z, zd, a, stop, stuck, s), evals, slipped
     hs = t_end - t
     if hs > 0.0:
         if stuck:
@@ -496,7 +592,12 @@ def harmonic_case(
     Returns
     -------
     tuple
-        (TR, relative amplitude (m), stuck, periods, converged, evaluations, max |z| (m)).
+        (TR, relative amplitude (m), stuck, periods, converged, evaluations, max |z| (m),
+        status, event time (s)). A run that exhausts the air column (status
+        :data:`STATUS_AIR_EXHAUSTED`) stops at that event: TR and the relative amplitude
+        are NaN (no period was completed after it), ``converged`` is false, max |z| is the z
+        of the event and the event time its time (NaN for a run with status
+        :data:`STATUS_OK`).
     """
     omega = 2.0 * math.pi * freq
     if mode == MODE_THESIS and thesis_whole_run_stuck(p, amp, freq):
@@ -510,7 +611,7 @@ def harmonic_case(
                 rec[REC_ZD, i] = 0.0
                 rec[REC_XD, i] = yd
                 rec[REC_XDD, i] = ydd
-        return 1.0, 0.0, True, 0, True, 0, 0.0
+        return 1.0, 0.0, True, 0, True, 0, 0.0, STATUS_OK, np.nan
     period = 1.0 / freq
     h = period / steps
     # Base motion at the stage times j·h/2 of one period (they repeat every period).
@@ -530,7 +631,8 @@ def harmonic_case(
     state = (z, zd, a, stop, stuck, s)
     exc = (amp, omega, 0.0)
     evals = 1
-    ext = np.empty(5)
+    ext = np.empty(6)
+    ext[5] = -1.0  # the time of an air exhaustion (set by _advance_inline)
     count = 0
     converged = False
     done = 0
@@ -569,6 +671,11 @@ def harmonic_case(
             evals += ev
             if sl:
                 slipped_any = True
+            if ext[5] >= 0.0:
+                break
+        if ext[5] >= 0.0:
+            # The air column is exhausted: the run stops at the event, no steady state.
+            return np.nan, np.nan, False, k + 1, False, evals, abs(z), STATUS_AIR_EXHAUSTED, ext[5]
         if record:
             rec[REC_T, steps] = t0 + period
             rec[REC_Z, steps] = z
@@ -592,7 +699,7 @@ def harmonic_case(
     # Stuck: no slip in the last period, or a slip smaller than the tolerance (the karnopp
     # model approaches the edge of its stick region asymptotically, with ever smaller slips).
     stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
-    return tr, rel, stuck_out, done, converged, evals, zabs
+    return tr, rel, stuck_out, done, converged, evals, zabs, STATUS_OK, np.nan
 
 
 @njit_cached(parallel=True)
@@ -619,7 +726,7 @@ def harmonic_grid(
     out = np.empty((n, N_OUT))
     dummy = np.empty((5, 1))
     for c in prange(n):
-        tr, rel, stuck, periods, conv, evals, zabs = harmonic_case(
+        tr, rel, stuck, periods, conv, evals, zabs, status, t_ev = harmonic_case(
             params[c],
             amps[c],
             freqs[c],
@@ -639,6 +746,8 @@ def harmonic_grid(
         out[c, OUT_CONVERGED] = 1.0 if conv else 0.0
         out[c, OUT_EVALS] = evals
         out[c, OUT_MAX_Z] = zabs
+        out[c, OUT_STATUS] = status
+        out[c, OUT_EVENT_T] = t_ev
     return out
 
 
@@ -758,7 +867,11 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
     Returns
     -------
     tuple
-        (peak force N, max travel m, stroke-end time s, stroke ended, evaluations, samples).
+        (peak force N, max travel m, stroke-end time s, stroke ended, evaluations, samples,
+        status, event time s). A run that exhausts the air column stops there (status
+        :data:`STATUS_AIR_EXHAUSTED`, its last sample the event): the travel is the z of the
+        event, the peak force that of the samples before it, the event time its time (NaN
+        with :data:`STATUS_OK`).
     """
     mass = p[I_MASS]
     band = p[I_BAND]
@@ -767,7 +880,9 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
     state = _initial_state(p, mode, z0, zd0, vb)
     evals = 1  # force evaluations: the initial state, then the steps
     counter = np.zeros(1, dtype=np.int64)  # ... and the bisections of the event locations
-    ext = np.zeros(5)
+    ext = np.zeros(6)
+    status = STATUS_OK
+    t_event = np.nan
     nmax = int(math.ceil(t_max / h - STEP_COUNT_SLACK))
     # |m ẍ| at the samples of the stroke, and whether an event lies in the step before each.
     fhist = np.empty(nmax + 1)
@@ -786,8 +901,17 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
         ns += 1
         start = state
         ext[4] = 0.0
+        ext[5] = -1.0
         state, ev, _sl = _advance(p, mode, exc, t, h, start, base, ext, True)
         evals += ev
+        if ext[5] >= 0.0:
+            # The air column is exhausted: stop the run at the event.
+            status = STATUS_AIR_EXHAUSTED
+            t_event = ext[5]
+            zmax = state[0]
+            _record_sample(record, rec, ns, t_event, state[0], state[1], -mass * state[2])
+            ns += 1
+            break
         if not in_stroke or ended:
             continue
         # Phase 1: the stroke goes on; collect the force peaks of this step.
@@ -817,14 +941,14 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
             _record_sample(record, rec, ns, t_end, end[0], 0.0, -mass * end[2])
             ns += 1
             break
-    if not (ended and stop_at_stroke_end):
+    if not (ended and stop_at_stroke_end) and status == STATUS_OK:
         _record_sample(record, rec, ns, nmax * h, state[0], state[1], -mass * state[2])
         ns += 1
     # Phase 3: the peak force of the stroke.
     peak = _sampled_peak(fhist, evhist, nf)
-    if not in_stroke:
+    if not in_stroke and status == STATUS_OK:
         zmax = z0
-    return max(peak, peak_extra), zmax, t_end, ended, evals + counter[0], ns
+    return max(peak, peak_extra), zmax, t_end, ended, evals + counter[0], ns, status, t_event
 
 
 @njit_cached(parallel=True)
@@ -837,7 +961,7 @@ def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record,
     n = z0s.shape[0]
     out = np.empty((n, N_STEP_OUT))
     for c in prange(n):
-        pk, zm, te, ended, evals, ns = step_case(
+        pk, zm, te, ended, evals, ns, status, t_ev = step_case(
             params[c], mode, z0s[c], zd0s[c], vb, h, t_max, stop_at_stroke_end, record, recs[c]
         )
         out[c, STEP_PEAK_FORCE] = pk
@@ -846,6 +970,8 @@ def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record,
         out[c, STEP_ENDED] = 1.0 if ended else 0.0
         out[c, STEP_EVALS] = evals
         out[c, STEP_SAMPLES] = ns
+        out[c, STEP_STATUS] = status
+        out[c, STEP_EVENT_T] = t_ev
     return out
 
 
@@ -1422,4 +1548,6 @@ def physical_step_grid(params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke
         out[c, STEP_ENDED] = 1.0 if ended else 0.0
         out[c, STEP_EVALS] = evals
         out[c, STEP_SAMPLES] = ns
+        out[c, STEP_STATUS] = STATUS_OK  # the travel stops end the stroke before V0/A
+        out[c, STEP_EVENT_T] = np.nan
     return out

@@ -1,10 +1,12 @@
 """What a result must say about itself: travel past the limit, an exhausted air column, a
 steady state not reached.
 
-The listing model has no travel stops and integrates the air spring through any travel (the
-gas volume is floored near ``V0/A``, :data:`~suspension_lib.model.forces.AIR_VOLUME_FLOOR`), so
-a run can report a stroke no fork can make. These checks turn such results into warnings
-that every result object carries (``warnings``) and every command prints.
+The listing model has no travel stops, so a run can report a stroke no fork can make; where
+the air column would be used up (``z`` reaching ``V0/A``, to
+:data:`~suspension_lib.model.forces.AIR_VOLUME_FLOOR`) the engine stops the run with the
+status ``air_exhausted`` (:data:`~suspension_lib.model._engine.STATUS_NAMES`). These checks
+turn such results into warnings that every result object carries (``warnings``) and every
+command prints.
 
 Examples
 --------
@@ -41,7 +43,10 @@ def exhaustion_travel_m(system: SystemParams) -> float:
 
 
 def travel_warnings(
-    system: SystemParams, abs_z_m: Sequence[float] | np.ndarray, what: str = ""
+    system: SystemParams,
+    abs_z_m: Sequence[float] | np.ndarray,
+    what: str = "",
+    exhausted: Sequence[bool] | np.ndarray | None = None,
 ) -> tuple[str, ...]:
     """Warnings for relative displacements past the travel limit or the air's exhaustion.
 
@@ -53,12 +58,19 @@ def travel_warnings(
         ``max |z|`` of each case, m (NaN entries are ignored).
     what : str
         What the cases are, for the message (``"of 12 of 640 cases"``).
+    exhausted : array_like of bool, optional
+        Per case, whether the engine stopped the run at the air's exhaustion (status
+        ``air_exhausted``); without it a case counts as exhausted when its ``max |z|``
+        reaches ``V0/A``.
 
     Returns
     -------
     tuple of str
     """
     z = np.asarray(abs_z_m, dtype=float).ravel()
+    flags = None if exhausted is None else np.asarray(exhausted, dtype=bool).ravel()
+    if flags is not None:
+        flags = flags[np.isfinite(z)]
     z = z[np.isfinite(z)]
     if z.size == 0:
         return ()
@@ -73,31 +85,51 @@ def travel_warnings(
             "stops: the result is not physical)"
         )
     limit = exhaustion_travel_m(system)
-    if zmax >= limit:
-        count = f" in {int((z >= limit).sum())} of {z.size} cases" if many else ""
+    if flags is None:
+        flags = z >= limit
+    if flags.any():
+        count = f" in {int(flags.sum())} of {z.size} cases" if many else ""
         out.append(
-            f"air volume exhausted: z reaches V0/A = {1e3 * limit:.1f} mm{count}{what}; the gas "
-            "volume is floored there and the result is not physical"
+            f"air volume exhausted: z reaches V0/A = {1e3 * limit:.1f} mm{count}{what}; the run "
+            "is stopped there (status air_exhausted): the quantities it did not reach (the "
+            "steady state, the peak force and indices of the stroke) are not computed (null)"
         )
     return tuple(out)
 
 
 def convergence_warnings(
-    converged: Sequence[bool] | np.ndarray, max_periods: int, tolerance: float
+    converged: Sequence[bool] | np.ndarray,
+    max_periods: int,
+    tolerance: float,
+    exhausted: Sequence[bool] | np.ndarray | None = None,
 ) -> tuple[str, ...]:
     """A warning when a steady state was not reached within ``max_periods``.
+
+    Cases in ``exhausted`` (stopped at the air's exhaustion) are not converged either; they
+    are counted in a warning of their own.
 
     Examples
     --------
     >>> convergence_warnings([True, False, False], 400, 1e-3)  # doctest: +ELLIPSIS
     ('not converged: 2 of 3 cases did not reach the steady-state tolerance 0.001 within ...',)
+    >>> print(*convergence_warnings([False], 400, 1e-3, exhausted=[True]))  # doctest: +ELLIPSIS
+    not converged: the run was stopped at the air column's exhaustion before a steady state ...
     """
     c = np.asarray(converged, dtype=bool).ravel()
-    bad = int((~c).sum())
-    if bad == 0:
-        return ()
-    which = f"{bad} of {c.size} cases did not" if c.size > 1 else "the run did not"
-    return (
-        f"not converged: {which} reach the steady-state tolerance {tolerance:g} within "
-        f"{max_periods} periods; the transmissibility is that of the last period",
-    )
+    ex = np.zeros_like(c) if exhausted is None else np.asarray(exhausted, dtype=bool).ravel()
+    out = []
+    bad = int((~c & ~ex).sum())
+    if bad:
+        which = f"{bad} of {c.size} cases did not" if c.size > 1 else "the run did not"
+        out.append(
+            f"not converged: {which} reach the steady-state tolerance {tolerance:g} within "
+            f"{max_periods} periods; the transmissibility is that of the last period"
+        )
+    stopped = int(ex.sum())
+    if stopped:
+        which = f"{stopped} of {c.size} cases were" if c.size > 1 else "the run was"
+        out.append(
+            f"not converged: {which} stopped at the air column's exhaustion before a steady "
+            "state (no transmissibility: null)"
+        )
+    return tuple(out)

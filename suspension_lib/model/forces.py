@@ -243,6 +243,28 @@ def air_force(p: np.ndarray, z: float) -> float:
 
 
 @kernel
+def air_exhaustion_travel(p: np.ndarray) -> float:
+    """Travel where the gas volume ``V0 − A z`` (eq. 2.44) falls to its floor, m.
+
+    ``z = (1 − AIR_VOLUME_FLOOR) V0/A``, the air column used up to
+    :data:`AIR_VOLUME_FLOOR` of its volume (∞ without air, ``A = 0``). The engine stops a
+    run there (status ``air_exhausted``) rather than integrate on the floored volume.
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.model import forces
+    >>> p = params.load("optf").system.as_array()
+    >>> round(float(forces.air_exhaustion_travel(p)), 7)
+    0.3809996
+    """
+    area = p[I_AREA]
+    if area <= 0.0:
+        return np.inf
+    return (p[I_V0] - AIR_VOLUME_FLOOR * p[I_V0]) / area
+
+
+@kernel
 def helical_spring_force(p: np.ndarray, z: float) -> float:
     """Helical (coil) spring force ``k z``, N (the linear term of eq. 2.50).
 

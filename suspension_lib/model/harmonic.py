@@ -111,6 +111,12 @@ class SteadyStateResult:
         Samples of the last period (with ``trajectory=True``).
     mass_kg : float
         The mass (for :attr:`force_N`).
+    status : str
+        ``"ok"``, or ``"air_exhausted"``: the run stopped where z reached V0/A (the air
+        column used up); TR and the relative amplitude are then NaN (null in JSON), no
+        trajectory is returned and ``max_abs_relative_displacement_m`` is the z of the event.
+    event_time_s : float or None
+        Time of the air's exhaustion, s (None with ``status="ok"``).
     """
 
     amplitude_m: float
@@ -143,6 +149,8 @@ class SteadyStateResult:
     max_travel_reached_m: float | None = None
     """Physical models: the largest z over the last period, from full extension, m
     (``max_travel_m`` plus at most the stop's penetration)."""
+    status: str = "ok"
+    event_time_s: float | None = None
 
     @property
     def force_N(self) -> np.ndarray | None:
@@ -233,6 +241,9 @@ class SurfaceResult:
     """Physical models: the largest z of each case over its last period, m."""
     evaluations: np.ndarray | None = None
     """Physical models: force evaluations per case."""
+    status: np.ndarray | None = None
+    """Listing model: the status of each case, ``"ok"`` or ``"air_exhausted"`` (stopped where
+    z reached V0/A; its TR is NaN)."""
 
     def plateau_end_hz(self, row: int = 0) -> float:
         """Lowest frequency at which the mass slips, at one amplitude of the grid, Hz.
@@ -484,7 +495,7 @@ def steady_state(
     mode = check_stick(stick)
     check_excitation(params, float(amplitude_m), float(frequency_hz))
     rec = np.zeros((5, num["steps_per_period"] + 1))
-    tr, rel, stuck, periods, conv, evals, zabs = engine.harmonic_case(
+    tr, rel, stuck, periods, conv, evals, zabs, status, t_event = engine.harmonic_case(
         params.as_array(),
         float(amplitude_m),
         float(frequency_hz),
@@ -500,7 +511,8 @@ def steady_state(
     traj: dict[str, np.ndarray | None] = dict.fromkeys(
         ("time_s", "z_m", "zdot_m_per_s", "xdot_m_per_s", "xddot_m_per_s2")
     )
-    if trajectory:
+    exhausted = status == engine.STATUS_AIR_EXHAUSTED
+    if trajectory and not exhausted:
         traj = {
             "time_s": rec[engine.REC_T].copy(),
             "z_m": rec[engine.REC_Z].copy(),
@@ -521,8 +533,10 @@ def steady_state(
         evaluations=int(evals),
         mass_kg=params.mass_kg,
         **traj,
-        warnings=travel_warnings(params, [zabs])
-        + convergence_warnings([conv], num["max_periods"], num["tolerance"]),
+        warnings=travel_warnings(params, [zabs], exhausted=[exhausted])
+        + convergence_warnings([conv], num["max_periods"], num["tolerance"], [exhausted]),
+        status=engine.STATUS_NAMES[status],
+        event_time_s=float(t_event) if exhausted else None,
     )
 
 
@@ -585,9 +599,11 @@ def surface(
     num = _numerics(numerics)
     zabs = out[:, engine.OUT_MAX_Z].reshape(shape)
     converged = out[:, engine.OUT_CONVERGED].reshape(shape) > 0.5
-    notes = convergence_warnings(converged, num["max_periods"], num["tolerance"])
+    codes = out[:, engine.OUT_STATUS].reshape(shape).astype(int)
+    exhausted = codes == engine.STATUS_AIR_EXHAUSTED
+    notes = convergence_warnings(converged, num["max_periods"], num["tolerance"], exhausted)
     if isinstance(params, SystemParams):
-        notes = travel_warnings(params, zabs) + notes
+        notes = travel_warnings(params, zabs, exhausted=exhausted) + notes
     return SurfaceResult(
         amplitudes_m=amps,
         frequencies_hz=freqs,
@@ -600,6 +616,7 @@ def surface(
         stick=stick,
         max_abs_relative_displacement_m=zabs,
         warnings=notes,
+        status=np.asarray(engine.STATUS_NAMES)[codes],
     )
 
 

@@ -95,6 +95,13 @@ class StepResult:
     time_s, z_m, zdot_m_per_s, force_N : ndarray
         Samples of path 0-1-2 (or of the whole ``duration_s``): time, z, ż and the suspension
         force ``F = -m ẍ`` (N, > 0 compressing).
+    status : str
+        ``"ok"``, or ``"air_exhausted"``: the run stopped where z reached V0/A (the air
+        column used up; its last sample is that event). ``max_travel_m`` is then the z of
+        the event; the peak force and the indices are NaN (null in JSON): the force grows
+        without bound as the gas volume vanishes.
+    event_time_s : float or None
+        Time of the air's exhaustion, s (None with ``status="ok"``).
     """
 
     velocity_m_per_s: float
@@ -121,6 +128,8 @@ class StepResult:
     sag_m`` the stroke about the equilibrium."""
     sag_percent: float | None = None
     """Physical models: the sag as a percentage of the travel limit."""
+    status: str = "ok"
+    event_time_s: float | None = None
 
     def plot(
         self, ax: Any = None, kind: str = "fz", label: str | None = None, **kwargs: Any
@@ -183,6 +192,8 @@ class VelocityStepsResult:
         Engine time, s.
     steps : list of StepResult or None
         Full results with trajectories (``trajectories=True``).
+    status : ndarray of str or None
+        Listing model: ``"ok"`` or ``"air_exhausted"`` per velocity (see :class:`StepResult`).
     """
 
     velocities_m_per_s: np.ndarray
@@ -202,6 +213,7 @@ class VelocityStepsResult:
     """Physical models: the static equilibrium z_s the steps start from, m."""
     sag_percent: float | None = None
     """Physical models: the sag as a percentage of the travel limit."""
+    status: np.ndarray | None = None
 
     def stop_velocity_m_per_s(self, stop_travel_m: float) -> float:
         """Step velocity whose first stroke just reaches the hydraulic stop, m/s.
@@ -472,10 +484,14 @@ def _run_steps(
 
 
 def step_warnings(
-    params: SystemParams, max_travel_m: np.ndarray, stroke_ended: np.ndarray
+    params: SystemParams,
+    max_travel_m: np.ndarray,
+    stroke_ended: np.ndarray,
+    exhausted: np.ndarray | None = None,
 ) -> tuple[str, ...]:
     """Warnings of velocity steps: travel past ``max_travel_m`` or ``V0/A``, a stroke that
-    did not end within the time limit.
+    did not end within the time limit (a run stopped at the air's exhaustion, ``exhausted``,
+    is reported as such, not as a stroke that did not end).
 
     Examples
     --------
@@ -487,8 +503,10 @@ def step_warnings(
     >>> step_warnings(s, np.array([0.2, 0.25]), np.array([True, False]))  # doctest: +ELLIPSIS
     ('stroke: 1 of 2 compression strokes did not end within the time limit ...',)
     """
-    notes = travel_warnings(params, max_travel_m)
+    notes = travel_warnings(params, max_travel_m, exhausted=exhausted)
     ended = np.asarray(stroke_ended, dtype=bool).ravel()
+    if exhausted is not None:
+        ended = ended | np.asarray(exhausted, dtype=bool).ravel()
     if not ended.all():
         which = (
             f"{int((~ended).sum())} of {ended.size} compression strokes"
@@ -502,10 +520,19 @@ def step_warnings(
     return notes
 
 
+def _exhausted(out: np.ndarray) -> np.ndarray:
+    """Which rows of a step output stopped at the air's exhaustion (NaN in their peak force)."""
+    flags = out[:, engine.STEP_STATUS] == engine.STATUS_AIR_EXHAUSTED
+    out[flags, engine.STEP_PEAK_FORCE] = np.nan
+    return flags
+
+
 def _step_result(params: SystemParams, v: float, row: np.ndarray, rec: np.ndarray) -> StepResult:
     ns = int(row[engine.STEP_SAMPLES])
     travel = float(row[engine.STEP_MAX_TRAVEL])
     peak = float(row[engine.STEP_PEAK_FORCE])
+    code = int(row[engine.STEP_STATUS])
+    exhausted = code == engine.STATUS_AIR_EXHAUSTED
     it, it_lim = _indices(
         params.mass_kg, np.array(v), np.array(peak), np.array(travel), params.max_travel_m
     )
@@ -524,8 +551,13 @@ def _step_result(params: SystemParams, v: float, row: np.ndarray, rec: np.ndarra
         zdot_m_per_s=rec[engine.SREC_ZD, :ns].copy(),
         force_N=rec[engine.SREC_FORCE, :ns].copy(),
         warnings=step_warnings(
-            params, np.array([travel]), np.array([row[engine.STEP_ENDED] > 0.5])
+            params,
+            np.array([travel]),
+            np.array([row[engine.STEP_ENDED] > 0.5]),
+            np.array([exhausted]),
         ),
+        status=engine.STATUS_NAMES[code],
+        event_time_s=float(row[engine.STEP_EVENT_T]) if exhausted else None,
     )
 
 
@@ -589,6 +621,7 @@ def velocity_step(
     out, recs, _ = _run_steps(
         params, np.zeros(1), np.array([v]), base_velocity_m_per_s, stick, duration_s, True, num
     )
+    _exhausted(out)
     return _step_result(params, v, out[0], recs[0])
 
 
@@ -654,6 +687,7 @@ def velocity_steps(
     out, recs, seconds = _run_steps(
         params, np.zeros_like(v), v, base_velocity_m_per_s, stick, None, trajectories, num
     )
+    exhausted = _exhausted(out)
     travel = out[:, engine.STEP_MAX_TRAVEL]
     peak = out[:, engine.STEP_PEAK_FORCE]
     it, it_lim = _indices(params.mass_kg, v, peak, travel, params.max_travel_m)
@@ -670,7 +704,8 @@ def velocity_steps(
         hydraulic_stop_reached=travel >= params.hydraulic_stop_travel_m,
         seconds=seconds,
         steps=steps,
-        warnings=step_warnings(params, travel, out[:, engine.STEP_ENDED] > 0.5),
+        warnings=step_warnings(params, travel, out[:, engine.STEP_ENDED] > 0.5, exhausted),
+        status=np.asarray(engine.STATUS_NAMES)[out[:, engine.STEP_STATUS].astype(int)],
     )
 
 
