@@ -116,6 +116,16 @@ STOP_EXIT_OFFSET: float = 1e-15
 #: stopped: the sub-steps toward z_ex (each ending where an RK4 stage first reaches it) are
 #: repeated, within the events allowed in one step, until the end of one is this close.
 EXHAUSTION_GAP: float = 1e-9
+#: Largest spectral radius of the secant estimate of the period map's Jacobian for which
+#: the steady state is extrapolated (closer to 1 the extrapolation amplifies the error of the
+#: estimate as 1/(1 − ρ)).
+EXTRAPOLATION_MAX_RADIUS: float = 0.999
+#: Largest extrapolated jump of the state, in units of Y (z) and Yω (ż); a larger one is not
+#: taken (the map is far from affine there).
+EXTRAPOLATION_MAX_JUMP: float = 100.0
+#: |det [Δ0 Δ1]| below this fraction of |Δ0||Δ1|: the differences are parallel, the scalar
+#: (Aitken) extrapolation is used.
+EXTRAPOLATION_PARALLEL: float = 1e-6
 #: Slack when counting the steps of a step response, ``ceil(t_max/h - slack)``: a t_max that
 #: is a whole number of steps up to rounding (0.3/0.001 = 300.00000000000006) gives that
 #: number, not one more.
@@ -564,9 +574,88 @@ def _advance(p, mode, exc, t0, h, state, base, ext, track):
 # --- harmonic excitation ----------------------------------------------------------------------
 
 
+@njit
+def _period_map_fixed_point(hz, hv):
+    """Fixed point of the period map extrapolated from four consecutive period starts.
+
+    ``hz``, ``hv``: z/Y and ż/(Yω) at the starts of four consecutive periods, x0 … x3. The
+    map is taken as affine near its fixed point x*, ``x_{k+1} − x* = J (x_k − x*)``, with
+    J the secant estimate from the three differences, ``[Δ1 Δ2] = J [Δ0 Δ1]`` (a 2 × 2
+    minimal-polynomial extrapolation, exact for a linear system); then
+    ``x* = x3 + (I − J)^{-1} J Δ2``. When Δ0 and Δ1 are parallel (one real mode left) the
+    scalar ratio λ = Δ1·Δ2/Δ1·Δ1 gives ``x* = x3 + λ/(1 − λ) Δ2`` (Aitken's Δ²).
+
+    Returns (ok, z*/Y, ż*/(Yω)); ``ok`` is false when the estimate is not contracting
+    (spectral radius of J ≥ :data:`EXTRAPOLATION_MAX_RADIUS`) or the jump exceeds
+    :data:`EXTRAPOLATION_MAX_JUMP` (both in units of Y and Yω).
+    """
+    a0 = hz[1] - hz[0]
+    b0 = hv[1] - hv[0]
+    a1 = hz[2] - hz[1]
+    b1 = hv[2] - hv[1]
+    a2 = hz[3] - hz[2]
+    b2 = hv[3] - hv[2]
+    det = a0 * b1 - a1 * b0
+    n0 = math.hypot(a0, b0)
+    n1 = math.hypot(a1, b1)
+    if abs(det) > EXTRAPOLATION_PARALLEL * n0 * n1:
+        # J = [Δ1 Δ2] [Δ0 Δ1]^-1
+        i00 = b1 / det
+        i01 = -a1 / det
+        i10 = -b0 / det
+        i11 = a0 / det
+        j00 = a1 * i00 + a2 * i10
+        j01 = a1 * i01 + a2 * i11
+        j10 = b1 * i00 + b2 * i10
+        j11 = b1 * i01 + b2 * i11
+        tr = j00 + j11
+        dt = j00 * j11 - j01 * j10
+        # Spectral radius of J from its characteristic polynomial λ² − tr λ + dt.
+        disc = tr * tr - 4.0 * dt
+        if disc >= 0.0:
+            sq = math.sqrt(disc)
+            rho = max(abs(0.5 * (tr + sq)), abs(0.5 * (tr - sq)))
+        else:
+            rho = math.sqrt(abs(dt))
+        if rho >= EXTRAPOLATION_MAX_RADIUS:
+            return False, 0.0, 0.0
+        # y = J Δ2, then solve (I − J) w = y.
+        y0 = j00 * a2 + j01 * b2
+        y1 = j10 * a2 + j11 * b2
+        m00 = 1.0 - j00
+        m01 = -j01
+        m10 = -j10
+        m11 = 1.0 - j11
+        dm = m00 * m11 - m01 * m10
+        w0 = (m11 * y0 - m01 * y1) / dm
+        w1 = (m00 * y1 - m10 * y0) / dm
+    else:
+        if n1 == 0.0:
+            return False, 0.0, 0.0
+        lam = (a1 * a2 + b1 * b2) / (n1 * n1)
+        if abs(lam) >= EXTRAPOLATION_MAX_RADIUS:
+            return False, 0.0, 0.0
+        w0 = lam / (1.0 - lam) * a2
+        w1 = lam / (1.0 - lam) * b2
+    if not (math.hypot(w0, w1) <= EXTRAPOLATION_MAX_JUMP):
+        return False, 0.0, 0.0
+    return True, hz[3] + w0, hv[3] + w1
+
+
 @njit_cached()
 def harmonic_case(
-    p, amp, freq, mode, steps, tolerance, min_periods, max_periods, consecutive, record, rec
+    p,
+    amp,
+    freq,
+    mode,
+    steps,
+    tolerance,
+    min_periods,
+    max_periods,
+    consecutive,
+    record,
+    rec,
+    accelerate=False,
 ):
     """Steady-state response of one case to ``y = Y sin(2π f t)``.
 
@@ -588,6 +677,13 @@ def harmonic_case(
     record : bool
         Whether to write the last period's samples into ``rec`` (shape (5, steps + 1): t, z,
         ż, ẋ, ẍ).
+    accelerate : bool
+        Opt-in acceleration of the steady state: while the period-to-period change is above
+        the tolerance and the last four period starts slipped in one regime, the state
+        jumps to the fixed point of the period map extrapolated from them
+        (:func:`_period_map_fixed_point`), then the periods go on under the same
+        steady-state rule (the result is still a trajectory that met it). Off: the
+        listing's period-by-period settling, bit for bit.
 
     Returns
     -------
@@ -633,6 +729,9 @@ def harmonic_case(
     evals = 1
     ext = np.empty(6)
     ext[5] = -1.0  # the time of an air exhaustion (set by _advance_inline)
+    hz = np.empty(4)  # period starts for the extrapolation, z/Y and ż/(Yω)
+    hv = np.empty(4)
+    nh = 0
     count = 0
     converged = False
     done = 0
@@ -693,6 +792,38 @@ def harmonic_case(
         if count >= consecutive and done >= min_periods:
             converged = True
             break
+        if accelerate:
+            if stuck or stuck_start or not math.isfinite(err):
+                nh = 0
+            else:
+                if nh == 0:
+                    hz[0] = z_start / amp
+                    hv[0] = zd_start / vscale
+                    nh = 1
+                hz[nh] = z / amp
+                hv[nh] = zd / vscale
+                nh += 1
+                if nh == 4:
+                    ok = False
+                    zs = 0.0
+                    vs = 0.0
+                    if count == 0:
+                        ok, zs, vs = _period_map_fixed_point(hz, hv)
+                    if ok:
+                        z = zs * amp
+                        zd = vs * vscale
+                        stop = stop_engaged(p, z)
+                        if mode == MODE_KARNOPP:
+                            s = 1.0 if zd > 0.0 else -1.0
+                        a = _accel(p, mode, s, stop, z, zd, tab_ydd[0], tab_yd[0])
+                        evals += 1
+                        state = (z, zd, a, stop, stuck, s)
+                        nh = 0
+                    else:
+                        for j in range(3):
+                            hz[j] = hz[j + 1]
+                            hv[j] = hv[j + 1]
+                        nh = 3
     tr = max(abs(ext[0]), abs(ext[1])) / vscale
     rel = 0.5 * (ext[3] - ext[2])
     zabs = max(abs(ext[2]), abs(ext[3]))
@@ -704,7 +835,16 @@ def harmonic_case(
 
 @njit_cached(parallel=True)
 def harmonic_grid(
-    params, amps, freqs, mode, steps, tolerance, min_periods, max_periods, consecutive
+    params,
+    amps,
+    freqs,
+    mode,
+    steps,
+    tolerance,
+    min_periods,
+    max_periods,
+    consecutive,
+    accelerate=False,
 ):
     """Steady-state responses of many cases in parallel.
 
@@ -714,7 +854,7 @@ def harmonic_grid(
         One parameter vector per case.
     amps, freqs : ndarray, shape (n,)
         Base amplitude Y (m) and frequency (Hz) of each case.
-    mode, steps, tolerance, min_periods, max_periods, consecutive
+    mode, steps, tolerance, min_periods, max_periods, consecutive, accelerate
         As :func:`harmonic_case`.
 
     Returns
@@ -738,6 +878,7 @@ def harmonic_grid(
             consecutive,
             False,
             dummy,
+            accelerate,
         )
         out[c, OUT_TR] = tr
         out[c, OUT_REL_AMP] = rel

@@ -22,6 +22,12 @@ Numerical options (keyword arguments ``**numerics`` of the functions below; defa
 ``min_periods``, ``max_periods``
     Bounds on the number of periods integrated; a case that reaches ``max_periods`` reports
     ``converged = False``.
+``accelerate``
+    Opt-in (default ``False``, the thesis's period-by-period settling, which the book uses):
+    where a case settles slowly, jump to the fixed point of the period map extrapolated
+    from the last four period starts (a secant/minimal-polynomial step on the Poincaré map,
+    exact for a linear system; :func:`suspension_lib.model._engine._period_map_fixed_point`),
+    then go on under the same steady-state rule. Listing model only.
 """
 
 from __future__ import annotations
@@ -56,6 +62,7 @@ DEFAULT_NUMERICS: dict[str, float | int] = {
     "consecutive": 2,
     "min_periods": 3,
     "max_periods": 400,
+    "accelerate": False,
 }
 """Default numerical options of the steady-state runs (see the module docstring)."""
 
@@ -72,6 +79,7 @@ def _numerics(numerics: dict[str, Any]) -> dict[str, Any]:
         if out[key] < 1:
             raise ValueError(f"{key}: must be >= 1 (got {out[key]})")
     out["tolerance"] = float(out["tolerance"])
+    out["accelerate"] = bool(out["accelerate"])
     if not out["tolerance"] > 0.0:
         raise ValueError(f"tolerance: must be > 0 (got {out['tolerance']})")
     return out
@@ -351,7 +359,7 @@ def _load_engine() -> None:
     if _ENGINE_LOADED:
         return
     empty = np.zeros(0)
-    engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1)
+    engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False)
     _ENGINE_LOADED.append(True)
 
 
@@ -408,6 +416,7 @@ def run_grid(
         num["min_periods"],
         num["max_periods"],
         num["consecutive"],
+        num["accelerate"],
     )
     seconds = time.perf_counter() - start
     out = np.empty_like(dealt)
@@ -507,6 +516,7 @@ def steady_state(
         num["consecutive"],
         bool(trajectory),
         rec,
+        num["accelerate"],
     )
     traj: dict[str, np.ndarray | None] = dict.fromkeys(
         ("time_s", "z_m", "zdot_m_per_s", "xdot_m_per_s", "xddot_m_per_s2")

@@ -1,0 +1,91 @@
+"""The opt-in acceleration of the steady state (``accelerate=True``, issue #15).
+
+Off by default, the engine settles period by period as the thesis does (the book's runs:
+bit-identical, checked by ``tests/support/engine_snapshot.py``). On, it jumps to the fixed
+point of the period map extrapolated from four period starts and then applies the same
+steady-state rule. Stated tolerances, measured on the 16 × 40 surfaces (listing amplitudes
+× 0.5 … 20 Hz) of optf, optt and stochastic against a tight reference (tolerance 1e-9):
+the default is within 1.7e-2 relative of it (median 8e-4 … 2e-3), the accelerated run
+within 7e-3 (median ≤ 3e-5); so the two agree within ``RTOL_VS_DEFAULT``.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from suspension_lib.model import harmonic
+from suspension_lib.params import ParameterSet
+from suspension_lib.performance import indices
+
+RTOL_VS_DEFAULT = 2e-2
+"""Accelerated against default TR, relative: the default's own settling error (≤ 1.7e-2)."""
+RTOL_VS_TIGHT = 1e-2
+"""Accelerated against a tight reference (tolerance 1e-9), relative (measured ≤ 7e-3)."""
+
+
+@pytest.fixture(scope="module")
+def optf():
+    return ParameterSet.load("optf").system
+
+
+@pytest.mark.parametrize("beta", [0.3, 1.0, 2.0])
+def test_linear_limit_is_exact_in_a_few_periods(optf, beta):
+    """A linear system's period map is affine: one extrapolation lands on the steady state.
+
+    ζ = 0.01 (the default needs 114-722 periods at tolerance 1e-10); the exact base-excitation
+    transmissibility as in tests/test_verification.py.
+    """
+    m, k = optf.mass_kg, optf.spring_rate_N_per_m
+    c = 2 * 0.01 * math.sqrt(k * m)
+    p = optf.replace(
+        seal_friction_N=0.0,
+        guide_friction_N=0.0,
+        quadratic_damping_compression_kg_per_m=0.0,
+        quadratic_damping_extension_kg_per_m=0.0,
+        hydraulic_stop_damping_kg_per_m=0.0,
+        air_area_m2=0.0,
+        laminar_damping_N_s_per_m=c,
+    )
+    w = beta * math.sqrt(k / m)
+    exact = math.sqrt((k**2 + (c * w) ** 2) / ((k - m * w**2) ** 2 + (c * w) ** 2))
+    kw = dict(tolerance=1e-10, max_periods=3000)
+    fast = harmonic.steady_state(p, 0.0127, w / (2 * math.pi), accelerate=True, **kw)
+    slow = harmonic.steady_state(p, 0.0127, w / (2 * math.pi), **kw)
+    assert fast.converged and fast.periods <= 10 < 100 < slow.periods
+    assert abs(fast.transmissibility - exact) <= 1e-6 * exact
+    assert fast.transmissibility == pytest.approx(slow.transmissibility, rel=1e-7)
+
+
+@pytest.mark.parametrize("stick", ["thesis", "karnopp"])
+def test_the_16x40_surface_agrees_with_the_default(optf, stick):
+    amps = indices.listing_amplitudes()[1]
+    freqs = np.linspace(0.5, 20.0, 40)
+    slow = harmonic.surface(optf, amps, freqs, stick=stick)
+    fast = harmonic.surface(optf, amps, freqs, stick=stick, accelerate=True)
+    assert fast.converged.all() and slow.converged.all()
+    np.testing.assert_allclose(fast.transmissibility, slow.transmissibility, rtol=RTOL_VS_DEFAULT)
+    assert (fast.stuck == slow.stuck).all()
+    assert fast.periods.sum() < 0.5 * slow.periods.sum()
+
+
+@pytest.mark.parametrize("name", ["optt", "stochastic"])
+def test_chapter_sets_agree_and_are_closer_to_a_tight_reference(name):
+    s = ParameterSet.load(name).system
+    amps = indices.listing_amplitudes()[1][::3]
+    freqs = np.linspace(0.5, 20.0, 12)
+    slow = harmonic.surface(s, amps, freqs)
+    fast = harmonic.surface(s, amps, freqs, accelerate=True)
+    tight = harmonic.surface(s, amps, freqs, tolerance=1e-9, max_periods=20000)
+    np.testing.assert_allclose(fast.transmissibility, slow.transmissibility, rtol=RTOL_VS_DEFAULT)
+    np.testing.assert_allclose(fast.transmissibility, tight.transmissibility, rtol=RTOL_VS_TIGHT)
+    err_fast = np.abs(fast.transmissibility / tight.transmissibility - 1.0)
+    err_slow = np.abs(slow.transmissibility / tight.transmissibility - 1.0)
+    assert np.median(err_fast) < np.median(err_slow)
+
+
+def test_off_by_default_and_bit_identical(optf):
+    a = harmonic.surface(optf, [0.0127], [1.5, 3.0])
+    b = harmonic.surface(optf, [0.0127], [1.5, 3.0], accelerate=False)
+    assert np.array_equal(a.transmissibility, b.transmissibility)
+    assert harmonic.DEFAULT_NUMERICS["accelerate"] is False
