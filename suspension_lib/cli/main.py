@@ -23,8 +23,6 @@ from suspension_lib.cli.common import (
     _Parser,
 )
 from suspension_lib.params import ParameterError
-from suspension_lib.reproduction.pipeline import PipelineError
-from suspension_lib.reproduction.runs import ChapterFailed
 
 # --- parser -----------------------------------------------------------------------------
 
@@ -57,6 +55,16 @@ def _register_more(sub: Any) -> None:
     damper_commands.add_parser(sub)
 
 
+def _if_loaded(module: str, name: str) -> tuple[type[BaseException], ...]:
+    """The exception class ``module.name`` if that module is loaded, else nothing.
+
+    The chapter pipeline's exceptions are caught without importing it (it loads pandas,
+    0.5 s at start-up): a module that was never imported raised none of its exceptions.
+    """
+    loaded = sys.modules.get(module)
+    return (getattr(loaded, name),) if loaded is not None else ()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``suspension`` console script."""
     # Overflow and invalid-value warnings of NumPy would print multi-line notices; a result that
@@ -66,10 +74,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser.parse_args(argv)
         return int(args.func(args) or 0)
-    except (UsageError, ParameterError, PipelineError, ValueError) as exc:
+    except (
+        UsageError,
+        ParameterError,
+        ValueError,
+        *_if_loaded("suspension_lib.reproduction.pipeline", "PipelineError"),
+    ) as exc:
         print(f"suspension: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
-    except (ChapterFailed, RuntimeFailure) as exc:
+    except (
+        RuntimeFailure,
+        *_if_loaded("suspension_lib.reproduction.runs", "ChapterFailed"),
+    ) as exc:
         print(f"suspension: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_FAILURE
     except BrokenPipeError:  # output piped into `head`

@@ -42,7 +42,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import yaml
-from scipy.optimize import brentq
 
 from suspension_lib._resources import data_dir
 from suspension_lib.model.forces import (
@@ -182,6 +181,8 @@ def static_sag_m(system: SystemParams, phys: PhysicalParams | None = None) -> fl
     >>> round(static_sag_m(params.load("optf").system) * 1000, 1)  # mm
     147.9
     """
+    from scipy.optimize import brentq  # here, not at import: 0.3 s of every command's start
+
     phys = phys or load_physical()
     p = system.as_array()
     q = physical_vector(phys)
