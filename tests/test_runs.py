@@ -189,3 +189,16 @@ def test_every_set_parameter_of_a_chapter_is_checked_before_the_kernel():
             continue
         named = {k for k in chapters.notebook_parameters(chapter) if k.endswith(("_set", "_sets"))}
         assert named <= set(chapter.sets), (chapter.key, named - set(chapter.sets))
+
+
+def test_book_chapters_option_refuses_an_unknown_chapter():
+    r = subprocess.run(
+        [sys.executable, "-m", "suspension_lib.cli.main", "book", "--chapters", "ch2,ch9"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 2
+    assert r.stderr.strip().splitlines() == [
+        "suspension: error: --chapters: ch9: unknown chapter; chapters: "
+        + ", ".join(c.key for c in chapters.CHAPTERS)
+    ]

@@ -4,7 +4,7 @@
 
     suspension run CHAPTER [-p KEY VALUE ...] [--out FOLDER] [--compare]
     suspension compare RUN_FOLDER|RESULTS.json [--against PUBLISHED.json] [--changes] [--json]
-    suspension book [--no-execute] [--quiet]
+    suspension book [--no-execute] [--quiet] [--chapters ch2,ch4]
 
 ``run`` checks every input before a kernel starts (one line, exit 2), resolves relative
 file names against the current folder, records what it used in ``results.json`` and, when a
@@ -18,7 +18,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from suspension_lib.cli.common import _fail, _progress
+from suspension_lib.cli.common import UsageError, _fail, _progress
 from suspension_lib.reproduction import chapters
 
 
@@ -60,7 +60,17 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_book(args: argparse.Namespace) -> int:
     from suspension_lib.reproduction.pipeline import build_book
 
-    index = build_book(execute=not args.no_execute, quiet=args.quiet, progress=_progress())
+    only = None
+    if args.chapters:
+        only = [name.strip() for name in args.chapters.split(",") if name.strip()]
+        for name in only:
+            try:
+                chapters.get(name)
+            except KeyError as exc:
+                raise UsageError(f"--chapters: {exc.args[0]}") from None
+    index = build_book(
+        execute=not args.no_execute, quiet=args.quiet, progress=_progress(), only=only
+    )
     print(f"book: {index}")
     return 0
 
@@ -90,4 +100,9 @@ def add_parser(sub: Any) -> None:
         "--no-execute", action="store_true", help="build from the committed notebooks"
     )
     p_book.add_argument("--quiet", action="store_true")
+    p_book.add_argument(
+        "--chapters",
+        metavar="LIST",
+        help="execute only these chapters, comma-separated (ch2,ch4); the rest stay as published",
+    )
     p_book.set_defaults(func=cmd_book)

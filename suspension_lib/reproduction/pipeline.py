@@ -17,7 +17,7 @@ import shutil
 import subprocess
 import sys
 import warnings
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -259,8 +259,23 @@ def _is_object_repr(output: Any) -> bool:
     return (text.lstrip("[").startswith("<") and " at 0x" in text) or text.startswith("Text(")
 
 
-def build_book(execute: bool = True, quiet: bool = False, progress: bool = False) -> Path:
+def build_book(
+    execute: bool = True,
+    quiet: bool = False,
+    progress: bool = False,
+    only: Sequence[str] | None = None,
+) -> Path:
     """Execute the chapters (optional), write the scorecard page and build the HTML.
+
+    Parameters
+    ----------
+    execute : bool
+        Execute the chapter notebooks into ``book/chapters`` first.
+    quiet, progress : bool
+        Less output; papermill's progress bar.
+    only : sequence of str, optional
+        Execute only these chapters (keys, stems or thesis numbers, :func:`chapters.get`);
+        the others keep their published notebooks.
 
     Returns
     -------
@@ -275,7 +290,11 @@ def build_book(execute: bool = True, quiet: bool = False, progress: bool = False
     ('_build', 'html', 'index.html')
     """
     if execute:
-        for chapter in chapters_mod.available():
+        selected = chapters_mod.available()
+        if only is not None:
+            keys = {chapters_mod.get(name).key for name in only}
+            selected = [c for c in selected if c.key in keys]
+        for chapter in selected:
             if not quiet:
                 print(f"executing {chapter.stem}.ipynb", file=sys.stderr)
             execute_chapter(
