@@ -163,6 +163,88 @@ class RigResult:
         f = self.force[: self._quarter + 1]
         return float(np.max(np.maximum.accumulate(f) - f))
 
+    def peak_offset(self, direction: str = "compression", part: str = "damping") -> float:
+        """Where the force peaks in one direction of the stroke, as ``(z − z_m) / Z``.
+
+        §3.4: "for sinusoidal excitation, the peak damping force is generated at mid-stroke"
+        (offset 0, where ``|ż|`` is largest), while the peak of the whole force "may occur
+        elsewhere due to the skewness of the F-D diagram" that the air or gas force adds.
+
+        Parameters
+        ----------
+        direction : {"compression", "extension"}
+            The half cycle: compression (``0 ≤ t ≤ T/2``, largest force) or extension
+            (``T/2 ≤ t ≤ T``, most negative force).
+        part : {"damping", "total"}
+            The damping force (``force − spring_force``) or the whole force.
+
+        Returns
+        -------
+        float
+            ``(z − z_m)/Z`` at the peak: 0 at mid-stroke, +1 at the compressed end, −1 at the
+            extended end.
+
+        Examples
+        --------
+        >>> from suspension_lib.dampers import ForkDamperParams, rig
+        >>> run = rig.stroke_fork(ForkDamperParams.load(), 0.0127, 1.0, points_per_cycle=400)
+        >>> run.peak_offset("compression"), run.peak_offset("extension")
+        (0.0, 0.0)
+        >>> run.peak_offset("compression", part="total") > 0  # skewed by the air column
+        True
+        """
+        if direction not in ("compression", "extension") or part not in ("damping", "total"):
+            raise ValueError(f"peak_offset: direction or part not known ({direction!r}, {part!r})")
+        f = self.force - self.spring_force if part == "damping" else self.force
+        half = 2 * self._quarter
+        if direction == "compression":
+            i = int(np.argmax(f[: half + 1]))
+        else:
+            i = half + int(np.argmin(f[half:]))
+        return float(round((self.z[i] - self.mean_position_m) / self.amplitude_m, 12))
+
+    def mid_stroke_peak_ratio(self, direction: str = "compression") -> float:
+        """Damping force at mid-stroke over its peak in that direction, [-] (1: the peak is
+        at mid-stroke; see :meth:`peak_offset`).
+
+        Examples
+        --------
+        >>> from suspension_lib.dampers import ForkDamperParams, rig
+        >>> run = rig.stroke_fork(ForkDamperParams.load(), 0.0127, 1.0, points_per_cycle=400)
+        >>> run.mid_stroke_peak_ratio("compression"), run.mid_stroke_peak_ratio("extension")
+        (1.0, 1.0)
+        """
+        if direction not in ("compression", "extension"):
+            raise ValueError(f"mid_stroke_peak_ratio: direction not known ({direction!r})")
+        f = self.force - self.spring_force
+        q = self._quarter
+        if direction == "compression":
+            return float(f[q] / np.max(f[: 2 * q + 1]))
+        return float(f[3 * q] / np.min(f[2 * q :]))
+
+    @property
+    def damping_share(self) -> float:
+        """Share of the damping force in the force at mid-stroke, both directions, [-].
+
+        ``(|F_d(T/4)| + |F_d(3T/4)|) / (|F_d(T/4)| + |F_d(3T/4)| + 2 |F_s(z_m)|)`` with
+        ``F_d = force − spring_force`` the damping part and ``F_s`` the air or gas force: above
+        1/2 the damping force dominates where ΔF is read (§3.4.2).
+
+        Examples
+        --------
+        >>> from suspension_lib.dampers import ForkDamperParams, rig
+        >>> p = ForkDamperParams.load()
+        >>> slow, fast = (rig.stroke_fork(p, 0.0127, f, points_per_cycle=400) for f in (1.0, 3.0))
+        >>> 0.0 < slow.damping_share < fast.damping_share < 1.0
+        True
+        """
+        q = self._quarter
+        damping = abs(self.force[q] - self.spring_force[q]) + abs(
+            self.force[3 * q] - self.spring_force[3 * q]
+        )
+        spring = abs(self.spring_force[q]) + abs(self.spring_force[3 * q])
+        return float(damping / (damping + spring))
+
     def summary(self) -> dict[str, float]:
         """The JSON summary of the CLI: ΔF and the peak forces, N."""
         return {

@@ -96,6 +96,7 @@ def optimize_design(
     penalty_weight: float = 1e6,
     max_total_nfev: int | None = None,
     poll: str = "sequential",
+    start: Mapping[str, float] | None = None,
 ) -> DesignOptimum:
     """Minimize the problem's objective from all factors 1.0 (the thesis's XSTRT).
 
@@ -123,6 +124,9 @@ def optimize_design(
         whose 2n points (and the random points) are evaluated together through
         :meth:`DesignProblem.evaluate_many` (one engine call with ``batch_objective_fn``);
         see :mod:`suspension_lib.design.hooke_jeeves`. The paths differ.
+    start : mapping, optional
+        Factor → starting value of each varied factor (a perturbed start, §6.3); ``None``:
+        all 1.0. ``objective_initial`` is still U at all factors 1.0.
 
     Returns
     -------
@@ -146,8 +150,8 @@ def optimize_design(
     if poll not in hooke_jeeves.POLLS:
         raise ParameterError(f"poll: must be one of {', '.join(hooke_jeeves.POLLS)} (got {poll!r})")
     n = len(problem.variables)
-    x0 = np.ones(n)
-    start_value = problem.objective(x0)
+    start_value = problem.objective(np.ones(n))
+    x0 = np.ones(n) if start is None else np.array([float(start[v]) for v in problem.variables])
     t0 = time.perf_counter()
     calls0 = problem.evaluations
     span = (rmax - rmin) * np.ones(n)
@@ -259,6 +263,29 @@ def differential_evolution_check(
     )
 
 
+def perturbed_starts(
+    variables: tuple[str, ...] | list[str], n: int, spread: float, seed: int = 0
+) -> list[dict[str, float]]:
+    """``n`` starting designs around all factors 1.0, each factor drawn uniformly from
+    ``[1 − spread, 1 + spread]`` (seeded): the perturbed starts of §6.3.
+
+    Examples
+    --------
+    >>> starts = perturbed_starts(("k", "T"), 2, 0.2, seed=0)
+    >>> len(starts), all(0.8 <= v <= 1.2 for s in starts for v in s.values())
+    (2, True)
+    >>> starts == perturbed_starts(("k", "T"), 2, 0.2, seed=0)
+    True
+    """
+    if n < 0 or not 0.0 <= spread < 1.0:
+        raise ParameterError(
+            f"perturbed_starts: need n >= 0 and 0 <= spread < 1 (got {n}, {spread})"
+        )
+    rng = np.random.default_rng(seed)
+    draws = rng.uniform(1.0 - spread, 1.0 + spread, size=(n, len(variables)))
+    return [{v: float(x) for v, x in zip(variables, row, strict=True)} for row in draws]
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -316,4 +343,5 @@ __all__ = [
     "factor_direction",
     "local_minima",
     "optimize_design",
+    "perturbed_starts",
 ]
