@@ -10,6 +10,13 @@ Dask pickles them by reference).
 * U_t (eq. 6.3): 500 − the trapezoid of THERIT over the 26 velocity steps (OPTT UREAL).
 * :func:`static_evaluator`: the small-motion natural frequency and the static force at full
   travel (not a thesis objective; for tests and demonstrations of the sweeps).
+
+With ``model="physical"`` (or ``"physical-2dof"``) U_f and U_t are computed the same way on
+the physical model's steady states and velocity steps (:mod:`suspension_lib.model.physical`),
+and the result carries the ride-height parts (:func:`ride_height_parts`): the static sag
+against the band of ``data/physical/ride_height.yaml`` and the bottom-out margin on the
+listing's velocity steps (up to the thesis's largest, 6 m/s). The listing model's results
+are unchanged (the same code path, to the bit).
 """
 
 from __future__ import annotations
@@ -19,13 +26,20 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from suspension_lib.model import physical as physical_model
 from suspension_lib.model.forces import air_spring_force_N, air_spring_stiffness_N_per_m
+from suspension_lib.model.physical import PhysicalParams, RideHeightBand
 from suspension_lib.params import SystemParams
 from suspension_lib.performance import indices
+from suspension_lib.performance.listing import listing_velocities
 
 
 def frequency_objective(
-    system: SystemParams, base: SystemParams | None = None, stick: str = "thesis"
+    system: SystemParams,
+    base: SystemParams | None = None,
+    stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
 ) -> dict[str, float]:
     """U_f of one design and its parts (eq. 6.1, OPTF UREAL).
 
@@ -37,13 +51,18 @@ def frequency_objective(
         The unscaled set the listing's f1 = FREQ(1) comes from; ``system`` if omitted.
     stick : str
         Stick model.
+    model : {"listing", "physical", "physical-2dof"}
+        The model (module docstring).
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
 
     Returns
     -------
     dict
-        ``objective`` (U_f), ``max_travel_m`` (largest ``|z|`` of the runs), ``if_first``
-        and ``if_last`` (I_f at the smallest and largest
-        amplitude), ``tr_fundamental_max``, ``tr_high_max``.
+        ``objective`` (U_f), ``max_travel_m`` (largest ``|z|`` of the runs; physical: about
+        the sag), ``if_first`` and ``if_last`` (I_f at the smallest and largest
+        amplitude), ``tr_fundamental_max``, ``tr_high_max``; physical models also
+        :func:`ride_height_parts`.
 
     Examples
     --------
@@ -52,7 +71,22 @@ def frequency_objective(
     >>> list(out)[:2], round(out["objective"], 3)
     (['objective', 'max_travel_m'], 13.091)
     """
-    return frequency_objectives([system], base=base, stick=stick)[0]
+    if physical_model.check_model(model) == "listing":
+        return frequency_objectives([system], base=base, stick=stick)[0]
+    r = indices.frequency_index(system, base, stick, model=model, physical=physical)
+    return {**_frequency_parts(r), **ride_height_parts(system, model, physical)}
+
+
+def _frequency_parts(r: indices.FrequencyIndexResult) -> dict[str, float]:
+    """The parts of U_f a frequency-index result gives (:func:`frequency_objective`)."""
+    return {
+        "objective": r.objective,
+        "max_travel_m": r.max_abs_relative_displacement_m,
+        "if_first": float(r.index[0]),
+        "if_last": float(r.index[-1]),
+        "tr_fundamental_max": float(r.tr_fundamental.max()),
+        "tr_high_max": float(r.tr_high.max()),
+    }
 
 
 def frequency_objectives(
@@ -87,19 +121,17 @@ def frequency_objectives(
     (13.091, True)
     """
     return [
-        {
-            "objective": r.objective,
-            "max_travel_m": r.max_abs_relative_displacement_m,
-            "if_first": float(r.index[0]),
-            "if_last": float(r.index[-1]),
-            "tr_fundamental_max": float(r.tr_fundamental.max()),
-            "tr_high_max": float(r.tr_high.max()),
-        }
+        _frequency_parts(r)
         for r in indices.frequency_indices(systems, params_unscaled=base, stick=stick)
     ]
 
 
-def time_objective(system: SystemParams, stick: str = "thesis") -> dict[str, float]:
+def time_objective(
+    system: SystemParams,
+    stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
+) -> dict[str, float]:
     """U_t of one design and its parts (eq. 6.3, OPTT UREAL).
 
     Parameters
@@ -108,13 +140,19 @@ def time_objective(system: SystemParams, stick: str = "thesis") -> dict[str, flo
         The design evaluated (SI).
     stick : str
         Stick model.
+    model : {"listing", "physical", "physical-2dof"}
+        The model (module docstring).
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
 
     Returns
     -------
     dict
         ``objective`` (U_t), ``max_travel_m`` (largest stroke over the velocity steps, the
-        listing's XMMAX), ``travel_margin_m`` (z_max − max travel, the constraint PHI(5)),
-        ``integral_it`` and ``it_peak_percent``.
+        listing's XMMAX; physical: the absolute travel from full extension),
+        ``travel_margin_m`` (z_max − max travel, the constraint PHI(5); physical: the
+        bottom-out margin), ``integral_it`` and ``it_peak_percent``; physical models also
+        :func:`ride_height_parts` (whose ``bottom_out_margin_m`` is ``travel_margin_m``).
 
     Examples
     --------
@@ -123,14 +161,85 @@ def time_objective(system: SystemParams, stick: str = "thesis") -> dict[str, flo
     >>> round(out["objective"], 2), out["travel_margin_m"] < 0  # optt's set strokes past z_max
     (246.98, True)
     """
-    r = indices.time_index(system, stick=stick)
+    if physical_model.check_model(model) == "listing":
+        r = indices.time_index(system, stick=stick)
+    else:
+        r = indices.time_index(system, stick=stick, model=model, physical=physical)
     travel = float(np.max(r.steps.max_travel_m))
-    return {
+    out = {
         "objective": r.objective,
         "max_travel_m": travel,
         "travel_margin_m": system.max_travel_m - travel,
         "integral_it": r.integral_it,
         "it_peak_percent": float(np.max(r.steps.it_percent)),
+    }
+    if model != "listing":
+        out.update(ride_height_parts(system, model, physical, bottom_out_m=out["travel_margin_m"]))
+    return out
+
+
+def bottom_out_margin_m(
+    system: SystemParams, model: str = "physical", physical: PhysicalParams | None = None
+) -> float:
+    """``max_travel_m`` − the largest travel of the listing's velocity steps, m (physical).
+
+    The steps (1 to 6 m/s, the thesis's design velocities) start at the sag; a negative
+    margin is a bottom-out (the stroke runs into the stop by that much).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> round(bottom_out_margin_m(params.load("optt").system) * 1000, 2)  # mm
+    -0.84
+    """
+    from suspension_lib.model.transient import velocity_steps
+
+    steps = velocity_steps(system, listing_velocities(), model=model, physical=physical)
+    return float(system.max_travel_m - np.max(steps.max_travel_m))
+
+
+def ride_height_parts(
+    system: SystemParams,
+    model: str = "physical",
+    physical: PhysicalParams | None = None,
+    band: RideHeightBand | None = None,
+    bottom_out_m: float | None = None,
+) -> dict[str, float]:
+    """The ride-height constraints of a physical design, as margins ``g ≥ 0``.
+
+    Parameters
+    ----------
+    system : SystemParams
+        The design (SI).
+    model : {"physical", "physical-2dof"}
+        The model of the velocity steps.
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
+    band : RideHeightBand, optional
+        The sag band (default: ``data/physical/ride_height.yaml``, 25-35 %).
+    bottom_out_m : float, optional
+        The bottom-out margin when the caller has run the steps already (U_t).
+
+    Returns
+    -------
+    dict
+        ``sag_m``, ``sag_percent``, ``sag_min_margin_percent``, ``sag_max_margin_percent``
+        (:func:`~suspension_lib.model.physical.sag_margins_percent`) and
+        ``bottom_out_margin_m`` (:func:`bottom_out_margin_m`).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> parts = ride_height_parts(params.load("optf").system)
+    >>> round(parts["sag_percent"], 1), parts["sag_max_margin_percent"] < 0  # too much sag
+    (44.5, True)
+    """
+    if bottom_out_m is None:
+        bottom_out_m = bottom_out_margin_m(system, model, physical)
+    return {
+        "sag_m": physical_model.static_sag_m(system, physical),
+        **physical_model.sag_margins_percent(system, band, physical),
+        "bottom_out_margin_m": float(bottom_out_m),
     }
 
 
@@ -184,8 +293,10 @@ CHAPTER6_BATCH_OBJECTIVES = {"frequency": frequency_objectives}
 __all__ = [
     "CHAPTER6_BATCH_OBJECTIVES",
     "CHAPTER6_OBJECTIVES",
+    "bottom_out_margin_m",
     "frequency_objective",
     "frequency_objectives",
+    "ride_height_parts",
     "static_evaluator",
     "time_objective",
 ]

@@ -11,6 +11,13 @@ except the V0 factor, which keeps the air column from being exhausted at full tr
 computed here from the set; ``v0_floor=False`` drops it for chapter 7); then each part of
 the objective named in ``margins`` ≥ 0 (in the time domain the travel margin, the
 listing's ``1.09 − XMMAX ≥ 0``).
+
+With ``model="physical"`` (:func:`chapter6_problem`) the ride-height constraints
+(:data:`RIDE_HEIGHT_MARGINS`: the static sag within the band of
+``data/physical/ride_height.yaml``, no bottom-out on the velocity steps) follow the thesis's,
+as further margins handled by the same exterior penalty (eq. 6.4). In the time domain the
+thesis's travel margin *is* the bottom-out margin (the physical steps start at the sag and
+their travel is absolute), so it is not counted twice.
 """
 
 from __future__ import annotations
@@ -30,6 +37,7 @@ from suspension_lib.design.factors import (
     full_factors,
 )
 from suspension_lib.design.objectives import CHAPTER6_BATCH_OBJECTIVES, CHAPTER6_OBJECTIVES
+from suspension_lib.model.physical import PhysicalParams, check_model, check_system
 from suspension_lib.params import ParameterError, SystemParams
 
 DOMAINS: tuple[str, ...] = tuple(CHAPTER6_OBJECTIVES)
@@ -37,6 +45,13 @@ DOMAINS: tuple[str, ...] = tuple(CHAPTER6_OBJECTIVES)
 
 CHAPTER6_MARGINS: dict[str, tuple[str, ...]] = {"frequency": (), "time": ("travel_margin_m",)}
 """Parts of each chapter 6 objective that are constraints (≥ 0)."""
+
+RIDE_HEIGHT_MARGINS: dict[str, tuple[str, ...]] = {
+    "frequency": ("sag_min_margin_percent", "sag_max_margin_percent", "bottom_out_margin_m"),
+    "time": ("sag_min_margin_percent", "sag_max_margin_percent"),
+}
+"""The physical model's ride-height margins of each domain, after :data:`CHAPTER6_MARGINS`
+(:func:`~suspension_lib.design.objectives.ride_height_parts`)."""
 
 #: Objective value returned for a design the model cannot evaluate (a factor < 0, or an air
 #: column exhausted): large enough that no search accepts it, finite for DE.
@@ -220,6 +235,8 @@ def chapter6_problem(
     domain: str,
     variables: Sequence[str] = FACTOR_ORDER,
     stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
     **options: Any,
 ) -> DesignProblem:
     """Chapter 6's problem of a domain: U_f (eq. 6.1) or U_t (eq. 6.3) over the factors.
@@ -233,7 +250,12 @@ def chapter6_problem(
     variables : sequence of str
         Factors varied.
     stick : str
-        Stick model of the simulations.
+        Stick model of the simulations (listing model).
+    model : {"listing", "physical", "physical-2dof"}
+        The listing's model (the thesis's problem, unchanged) or a physical one, with the
+        ride-height constraints :data:`RIDE_HEIGHT_MARGINS` beside the thesis's.
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
     **options
         Further :class:`DesignProblem` fields (``on_evaluate``).
 
@@ -243,10 +265,25 @@ def chapter6_problem(
     >>> p = chapter6_problem(params.load("optt").system, "time", variables=("k", "V0"))
     >>> p.variables, p.margins, round(p.v0_factor_min, 3)
     (('k', 'V0'), ('travel_margin_m',), 0.872)
+    >>> chapter6_problem(params.load("optt").system, "time", model="physical").margins
+    ('travel_margin_m', 'sag_min_margin_percent', 'sag_max_margin_percent')
     """
     if domain not in CHAPTER6_OBJECTIVES:
         raise ParameterError(f"domain: must be one of {', '.join(DOMAINS)} (got {domain!r})")
+    try:
+        check_model(model)
+    except ValueError as exc:
+        raise ParameterError(str(exc)) from None
     fn = CHAPTER6_OBJECTIVES[domain]
+    if model != "listing":
+        check_system(base)
+        options.pop("batch_objective_fn", None)
+        if "base" in inspect.signature(fn).parameters:
+            objective = functools.partial(fn, base=base, model=model, physical=physical)
+        else:
+            objective = functools.partial(fn, model=model, physical=physical)
+        margins = CHAPTER6_MARGINS[domain] + RIDE_HEIGHT_MARGINS[domain]
+        return DesignProblem(base, objective, variables, margins=margins, v0_floor=True, **options)
     if "base" in inspect.signature(fn).parameters:  # U_f: f1 from the unscaled set
         objective = functools.partial(fn, base=base, stick=stick)
     else:
@@ -264,6 +301,7 @@ __all__ = [
     "BatchObjective",
     "DOMAINS",
     "INVALID_OBJECTIVE",
+    "RIDE_HEIGHT_MARGINS",
     "DesignMap",
     "DesignProblem",
     "Objective",

@@ -9,8 +9,9 @@ penalized objective.
 
 from __future__ import annotations
 
+import math
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -96,6 +97,7 @@ def optimize_design(
     penalty_weight: float = 1e6,
     max_total_nfev: int | None = None,
     poll: str = "sequential",
+    start: Mapping[str, float] | None = None,
 ) -> DesignOptimum:
     """Minimize the problem's objective from all factors 1.0 (the thesis's XSTRT).
 
@@ -123,6 +125,9 @@ def optimize_design(
         whose 2n points (and the random points) are evaluated together through
         :meth:`DesignProblem.evaluate_many` (one engine call with ``batch_objective_fn``);
         see :mod:`suspension_lib.design.hooke_jeeves`. The paths differ.
+    start : mapping, optional
+        Factor → starting value for the varied factors (default: all 1.0, the thesis's);
+        ``objective_initial`` is then the objective there (:func:`random_start_optima`).
 
     Returns
     -------
@@ -146,7 +151,7 @@ def optimize_design(
     if poll not in hooke_jeeves.POLLS:
         raise ParameterError(f"poll: must be one of {', '.join(hooke_jeeves.POLLS)} (got {poll!r})")
     n = len(problem.variables)
-    x0 = np.ones(n)
+    x0 = np.ones(n) if start is None else np.array([float(start[v]) for v in problem.variables])
     start_value = problem.objective(x0)
     t0 = time.perf_counter()
     calls0 = problem.evaluations
@@ -259,6 +264,93 @@ def differential_evolution_check(
     )
 
 
+@dataclass
+class RandomStarts:
+    """Optima of one problem from seeded random starting points (:func:`random_start_optima`).
+
+    Attributes
+    ----------
+    seeds : list of int
+    starts : list of dict
+        The starting factors of each seed.
+    optima : list of DesignOptimum
+        The optimum from each start (in seed order).
+    """
+
+    seeds: list[int]
+    starts: list[dict[str, float]]
+    optima: list[DesignOptimum]
+
+    @property
+    def objectives(self) -> np.ndarray:
+        """The final objective of each seed."""
+        return np.array([o.objective_final for o in self.optima])
+
+    @property
+    def best(self) -> DesignOptimum:
+        """The lowest optimum among the feasible ones (among all if none is feasible)."""
+        pool = [o for o in self.optima if o.feasible] or self.optima
+        return min(pool, key=lambda o: o.objective_final)
+
+    def spread_percent(self) -> float:
+        """(max − min) of the final objectives over |min|, %: robust when ≤ 2 (issue 13)."""
+        u = self.objectives
+        return float(100.0 * (u.max() - u.min()) / abs(u.min())) if u.min() != 0 else math.inf
+
+    def factor_range(self) -> dict[str, tuple[float, float]]:
+        """The smallest and largest value of each factor over the seeds' optima."""
+        names = self.optima[0].factors
+        return {
+            f: (min(o.factors[f] for o in self.optima), max(o.factors[f] for o in self.optima))
+            for f in names
+        }
+
+
+def random_start_optima(
+    problem: DesignProblem,
+    box: Mapping[str, tuple[float, float]],
+    seeds: Sequence[int] = (0, 1, 2, 3, 4),
+    **options: Any,
+) -> RandomStarts:
+    """:func:`optimize_design` from a seeded random start per seed: is the optimum robust?
+
+    Each seed draws its starting factors uniformly in ``box`` (``numpy.random.default_rng
+    (seed)``) and seeds the random search with the same number.
+
+    Parameters
+    ----------
+    problem : DesignProblem
+    box : mapping
+        Factor → (low, high) of the starting points, for every varied factor.
+    seeds : sequence of int
+    **options
+        Passed to :func:`optimize_design` (``method``, ``max_nfev`` ...).
+
+    Returns
+    -------
+    RandomStarts
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.design.problem import DesignProblem
+    >>> base = params.load("optf").system
+    >>> def u(system):  # smallest at the k factor 0.8
+    ...     return {"objective": 1 + (system.spring_rate_N_per_m / base.spring_rate_N_per_m - 0.8) ** 2}
+    >>> rs = random_start_optima(DesignProblem(base, u, variables=("k",)), {"k": (0.3, 3.0)},
+    ...                          seeds=(0, 1, 2), max_nfev=200)
+    >>> [round(o.factors["k"], 2) for o in rs.optima], rs.spread_percent() < 2
+    ([0.8, 0.8, 0.8], True)
+    """
+    starts, optima = [], []
+    for seed in seeds:
+        rng = np.random.default_rng(seed)
+        start = {v: float(rng.uniform(*box[v])) for v in problem.variables}
+        starts.append(start)
+        optima.append(optimize_design(problem, seed=seed, start=start, **options))
+    return RandomStarts(list(seeds), starts, optima)
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -311,9 +403,11 @@ def local_minima(values: np.ndarray) -> list[tuple[int, int]]:
 
 __all__ = [
     "DesignOptimum",
+    "RandomStarts",
     "crossing_velocity",
     "differential_evolution_check",
     "factor_direction",
     "local_minima",
     "optimize_design",
+    "random_start_optima",
 ]

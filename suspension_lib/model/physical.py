@@ -113,15 +113,113 @@ def load_physical() -> PhysicalParams:
     >>> load_physical().stop_stiffness_N_per_m
     100000000.0
     """
+    values, sources = _load_parameters(PHYSICAL_FILES)
+    return PhysicalParams(**values, sources=sources)
+
+
+def _load_parameters(names: Sequence[str]) -> tuple[dict[str, float], dict[str, str]]:
+    """Values and sources of the ``parameters`` of some ``data/physical/NAME.yaml`` files."""
     values: dict[str, float] = {}
     sources: dict[str, str] = {}
-    for name in PHYSICAL_FILES:
+    for name in names:
         path = data_dir() / "physical" / f"{name}.yaml"
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
         for key, entry in doc["parameters"].items():
             values[key] = float(entry["value"])
             sources[key] = " ".join(str(entry.get("source", "")).split())
-    return PhysicalParams(**values, sources=sources)
+    return values, sources
+
+
+@dataclass(frozen=True)
+class RideHeightBand:
+    """The static-sag band of the physical design problems (``data/physical/ride_height.yaml``).
+
+    Attributes
+    ----------
+    sag_min_percent, sag_max_percent : float
+        The band of the static sag with the rider, % of ``max_travel_m``.
+    sources : dict
+        Key → the source text of the data file.
+
+    Examples
+    --------
+    >>> from suspension_lib.model.physical import load_ride_height
+    >>> band = load_ride_height()
+    >>> band.sag_min_percent, band.sag_max_percent
+    (25.0, 35.0)
+    """
+
+    sag_min_percent: float
+    sag_max_percent: float
+    sources: dict[str, str] = field(default_factory=dict, compare=False, repr=False)
+
+
+def load_ride_height() -> RideHeightBand:
+    """Load the bundled sag band (``data/physical/ride_height.yaml``; Thede & Parks 2010).
+
+    Examples
+    --------
+    >>> from suspension_lib.model.physical import load_ride_height
+    >>> "Thede" in load_ride_height().sources["sag_min_percent"]
+    True
+    """
+    values, sources = _load_parameters(("ride_height",))
+    return RideHeightBand(**values, sources=sources)
+
+
+def sag_margins_percent(
+    system: SystemParams,
+    band: RideHeightBand | None = None,
+    phys: PhysicalParams | None = None,
+) -> dict[str, float]:
+    """The ride-height constraint on the static sag, as margins ``g ≥ 0`` (% of the travel).
+
+    Returns ``sag_percent``, ``sag_min_margin_percent`` (sag % − band minimum) and
+    ``sag_max_margin_percent`` (band maximum − sag %); both margins are ≥ 0 inside the band.
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.model.physical import sag_margins_percent
+    >>> m = sag_margins_percent(params.load("optf").system)  # 44.5 % sag: too soft
+    >>> round(m["sag_min_margin_percent"], 1), round(m["sag_max_margin_percent"], 1)
+    (19.5, -9.5)
+    """
+    band = band or load_ride_height()
+    pct = sag_percent(system, phys)
+    return {
+        "sag_percent": pct,
+        "sag_min_margin_percent": pct - band.sag_min_percent,
+        "sag_max_margin_percent": band.sag_max_percent - pct,
+    }
+
+
+def about_equilibrium(system: SystemParams, phys: PhysicalParams | None = None) -> SystemParams:
+    """The one-mass physical model about its sag, as a listing-form system (small motions).
+
+    About the static equilibrium z_s the weight balances the static forces, and the air
+    spring's increment is ``A MRT (1/(V0 − A z_s − A u) − 1/(V0 − A z_s))``: the listing's
+    form (eq. 2.50 as the listing codes it) with the volume ``V0 − A z_s``. The helical
+    spring is linear and the damping and the Coulomb friction do not depend on z, so this
+    system is the physical model in the coordinate ``u = z − z_s`` as long as the motion
+    stays off the stops (``−z_s < u < max_travel_m − z_s``) and off the hydraulic stop.
+    ``max_travel_m`` becomes the compression travel left, ``max_travel_m − z_s``.
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> from suspension_lib.model.physical import about_equilibrium, static_sag_m
+    >>> s = params.load("stochastic").system
+    >>> e = about_equilibrium(s)
+    >>> bool(e.air_volume_m3 < s.air_volume_m3), round(e.max_travel_m + static_sag_m(s), 6) == round(s.max_travel_m, 6)
+    (True, True)
+    """
+    sag = static_sag_m(system, phys)
+    return system.replace(
+        air_volume_m3=system.air_volume_m3 - system.air_area_m2 * sag,
+        max_travel_m=system.max_travel_m - sag,
+        hydraulic_stop_travel_m=max(system.hydraulic_stop_travel_m - sag, 0.0),
+    )
 
 
 def check_model(model: str) -> str:

@@ -28,7 +28,8 @@ from typing import Any
 import numpy as np
 
 from suspension_lib.model import _engine as engine
-from suspension_lib.model.harmonic import run_grid
+from suspension_lib.model.harmonic import physical_run_grid, run_grid
+from suspension_lib.model.physical import PhysicalParams, check_model
 from suspension_lib.model.transient import VelocityStepsResult, velocity_steps
 from suspension_lib.params import SystemParams
 from suspension_lib.performance.listing import (
@@ -182,6 +183,8 @@ def frequency_index(
     params: SystemParams,
     params_unscaled: SystemParams | None = None,
     stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
     **numerics: Any,
 ) -> FrequencyIndexResult:
     """The frequency-domain index I_f and the objective U_f, as OPTF IPERF/UREAL compute them.
@@ -195,6 +198,10 @@ def frequency_index(
         uses ``params``.
     stick : {"thesis", "karnopp"}
         Stick model.
+    model : {"listing", "physical", "physical-2dof"}
+        The model of the steady states (:func:`frequency_indices`).
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
     **numerics
         Steady-state options (see :mod:`suspension_lib.model.harmonic`).
 
@@ -210,13 +217,15 @@ def frequency_index(
     >>> round(r.objective, 4), round(r.fundamental_hz, 3)
     (13.0913, 1.384)
     """
-    return frequency_indices([params], params_unscaled, stick, **numerics)[0]
+    return frequency_indices([params], params_unscaled, stick, model, physical, **numerics)[0]
 
 
 def frequency_indices(
     designs: Sequence[SystemParams],
     params_unscaled: SystemParams | None = None,
     stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
     **numerics: Any,
 ) -> list[FrequencyIndexResult]:
     """:func:`frequency_index` of many designs in one engine call (parallel over all cases).
@@ -232,7 +241,14 @@ def frequency_indices(
     params_unscaled : SystemParams or None
         The set f1 is computed from for every design; ``None``: each design's own.
     stick : {"thesis", "karnopp"}
-        Stick model.
+        Stick model (listing model).
+    model : {"listing", "physical", "physical-2dof"}
+        The model of the steady states: the listing's (one engine call for all the designs),
+        or a physical one (:func:`~suspension_lib.model.harmonic.physical_run_grid`, one
+        call per design; exact stick-slip, ``stick`` is ignored; ``max_abs_relative_
+        displacement_m`` is then the largest ``|z − z_s|`` about the sag).
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
     **numerics
         Steady-state options (see :mod:`suspension_lib.model.harmonic`).
 
@@ -265,16 +281,40 @@ def frequency_indices(
         cases_f.append(np.concatenate([np.full(n, f.fundamental_hz), np.full(n, f.high_hz)]))
     if not tables:
         return []
-    out_all, seconds = run_grid(
-        np.concatenate(tables), np.concatenate(cases_a), np.concatenate(cases_f), stick, **numerics
-    )
+    if check_model(model) == "listing":
+        out_all, seconds = run_grid(
+            np.concatenate(tables),
+            np.concatenate(cases_a),
+            np.concatenate(cases_f),
+            stick,
+            **numerics,
+        )
+        col = {"tr": engine.OUT_TR, "stuck": engine.OUT_STUCK, "conv": engine.OUT_CONVERGED}
+        col["periods"] = engine.OUT_PERIODS
+        zabs = out_all[:, engine.OUT_MAX_Z]
+    else:
+        outs, seconds, zs = [], 0.0, []
+        for design, a, fr in zip(designs, cases_a, cases_f, strict=True):
+            out, sec, sag = physical_run_grid(design, a, fr, model, physical, **numerics)
+            outs.append(out)
+            seconds += sec
+            zs.append(
+                np.maximum(
+                    np.abs(out[:, engine.POUT_ZMIN] - sag), np.abs(out[:, engine.POUT_ZMAX] - sag)
+                )
+            )
+        out_all, zabs = np.concatenate(outs), np.concatenate(zs)
+        col = {"tr": engine.POUT_TR, "stuck": engine.POUT_STUCK, "conv": engine.POUT_CONVERGED}
+        col["periods"] = engine.POUT_PERIODS
+        stick = "karnopp"
     d = float(spec["weight_D"]["value"])
     w = float(spec["weight_factor"]["value"])
     step = float(spec["objective_trapezoid_step"]["value"])
     results = []
     for j, f in enumerate(freqs):
-        out = out_all[2 * n * j : 2 * n * (j + 1)]
-        tr = out[:, engine.OUT_TR]
+        rows = slice(2 * n * j, 2 * n * (j + 1))
+        out = out_all[rows]
+        tr = out[:, col["tr"]]
         index = tr[:n] + d * w * tr[n:]
         results.append(
             FrequencyIndexResult(
@@ -284,16 +324,16 @@ def frequency_indices(
                 high_hz=f.high_hz,
                 tr_fundamental=tr[:n].copy(),
                 tr_high=tr[n:].copy(),
-                stuck_fundamental=out[:n, engine.OUT_STUCK] > 0.5,
+                stuck_fundamental=out[:n, col["stuck"]] > 0.5,
                 index=index,
-                max_abs_relative_displacement_m=float(np.max(out[:, engine.OUT_MAX_Z])),
+                max_abs_relative_displacement_m=float(np.max(zabs[rows])),
                 objective=_trapezoid(index, step),
                 weight_D=d,
                 weight_factor=w,
-                converged=bool(np.all(out[:, engine.OUT_CONVERGED] > 0.5)),
+                converged=bool(np.all(out[:, col["conv"]] > 0.5)),
                 seconds=seconds,
                 stick=stick,
-                periods=out[:, engine.OUT_PERIODS].astype(int),
+                periods=out[:, col["periods"]].astype(int),
             )
         )
     return results
@@ -361,7 +401,13 @@ class TimeIndexResult:
         return ax
 
 
-def time_index(params: SystemParams, stick: str = "thesis", **numerics: Any) -> TimeIndexResult:
+def time_index(
+    params: SystemParams,
+    stick: str = "thesis",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
+    **numerics: Any,
+) -> TimeIndexResult:
     """The time-domain index and the objective U_t, as OPTT IPER/UREAL compute them.
 
     Parameters
@@ -370,6 +416,11 @@ def time_index(params: SystemParams, stick: str = "thesis", **numerics: Any) -> 
         The design evaluated (travel limit ``max_travel_m``, stop at ``hydraulic_stop_travel_m``).
     stick : {"thesis", "karnopp"}
         Stick model (OPTT has no sticking mode: ``thesis`` integrates the band law).
+    model : {"listing", "physical", "physical-2dof"}
+        The model of the steps (:func:`~suspension_lib.model.transient.velocity_steps`; the
+        physical steps start at the sag and THERIT refers to the travel left above it).
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
     **numerics
         Step options (see :mod:`suspension_lib.model.transient`).
 
@@ -388,7 +439,7 @@ def time_index(params: SystemParams, stick: str = "thesis", **numerics: Any) -> 
     spec = load_listing_procedure()["time_domain"]
     v = listing_velocities()
     start = time.perf_counter()
-    steps = velocity_steps(params, v, stick=stick, **numerics)
+    steps = velocity_steps(params, v, stick=stick, model=model, physical=physical, **numerics)
     seconds = time.perf_counter() - start
     step = float(spec["objective_trapezoid_step"]["value"])
     offset = float(spec["objective_offset"]["value"])
