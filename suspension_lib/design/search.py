@@ -336,7 +336,8 @@ def random_start_optima(
     >>> from suspension_lib.design.problem import DesignProblem
     >>> base = params.load("optf").system
     >>> def u(system):  # smallest at the k factor 0.8
-    ...     return {"objective": 1 + (system.spring_rate_N_per_m / base.spring_rate_N_per_m - 0.8) ** 2}
+    ...     c = system.spring_rate_N_per_m / base.spring_rate_N_per_m
+    ...     return {"objective": 1 + (c - 0.8) ** 2}
     >>> rs = random_start_optima(DesignProblem(base, u, variables=("k",)), {"k": (0.3, 3.0)},
     ...                          seeds=(0, 1, 2), max_nfev=200)
     >>> [round(o.factors["k"], 2) for o in rs.optima], rs.spread_percent() < 2

@@ -211,8 +211,10 @@ def about_equilibrium(system: SystemParams, phys: PhysicalParams | None = None) 
     >>> from suspension_lib.model.physical import about_equilibrium, static_sag_m
     >>> s = params.load("stochastic").system
     >>> e = about_equilibrium(s)
-    >>> bool(e.air_volume_m3 < s.air_volume_m3), round(e.max_travel_m + static_sag_m(s), 6) == round(s.max_travel_m, 6)
-    (True, True)
+    >>> bool(e.air_volume_m3 < s.air_volume_m3)
+    True
+    >>> bool(abs(e.max_travel_m + static_sag_m(s) - s.max_travel_m) < 1e-12)
+    True
     """
     sag = static_sag_m(system, phys)
     return system.replace(
