@@ -63,6 +63,13 @@ from suspension_lib.design.factors import (
 )
 from suspension_lib.design.hooke_jeeves import seek
 from suspension_lib.design.problem import DesignMap, DesignProblem, Objective
+from suspension_lib.model.physical import (
+    PhysicalParams,
+    about_equilibrium,
+    check_model,
+    sag_margins_percent,
+    static_sag_m,
+)
 from suspension_lib.params import ParameterError, SystemParams
 from suspension_lib.stochastic.linearization import METHODS, LinearizationResult, linearize
 from suspension_lib.stochastic.spectra import Spectrum, load
@@ -113,6 +120,8 @@ def stochastic_objective(
     spectrum: Spectrum | str = "field",
     weight_D: float = 0.0,
     method: str = "DHLFM",
+    model: str = "listing",
+    physical: PhysicalParams | None = None,
 ) -> dict[str, float]:
     """I_r (eq. 7.3) of one design and its parts, with the stroke margin.
 
@@ -127,14 +136,41 @@ def stochastic_objective(
         D of eq. 7.3, s⁻⁴.
     method : str
         Linearization method (:data:`.linearization.METHODS`; the thesis uses DHLFM).
+    model : {"listing", "physical"}
+        ``physical``: the one-mass physical model linearized about its sag
+        (:func:`~suspension_lib.model.physical.about_equilibrium`: gravity balanced by the
+        static forces, the air spring's increment about z_s); the stops become the stroke
+        constraint on both sides, ``min(z_s, z_max − z_s) − 3·√E[z²]``, and the result
+        carries the sag margins (:func:`~suspension_lib.model.physical.sag_margins_percent`).
+        The linearization has one mass: ``physical-2dof`` is refused.
+    physical : PhysicalParams, optional
+        Parameters of the physical model (default: the bundled ones).
 
     Returns
     -------
     dict
         :func:`stochastic_index`'s fields and ``stroke_margin_m`` =
         ``min(z_max, V0/A) − 3·√E[z²]`` (the constraint, ≥ 0 when met).
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> out = stochastic_objective(params.load("stochastic").system, model="physical")
+    >>> round(out["sag_percent"], 1), out["stroke_margin_m"] > 0
+    (32.9, True)
     """
     spec = load(spectrum) if isinstance(spectrum, str) else spectrum
+    if check_model(model) != "listing":
+        if model != "physical":
+            raise ParameterError("model: the stochastic linearization has one mass (physical)")
+        sag = static_sag_m(system, physical)
+        out = stochastic_index(
+            linearize(about_equilibrium(system, physical), spec, method, "all"), weight_D
+        )
+        stroke = min(sag, system.max_travel_m - sag)
+        out["stroke_margin_m"] = stroke - STROKE_PEAK_FACTOR * out["rms_displacement_m"]
+        out.update(sag_margins_percent(system, phys=physical))
+        return out
     out = stochastic_index(linearize(system, spec, method, "all"), weight_D)
     column = system.air_volume_m3 / system.air_area_m2 if system.air_area_m2 > 0 else math.inf
     out["stroke_margin_m"] = (
@@ -209,6 +245,9 @@ class StochasticProblem(DesignProblem):
         D of eq. 7.3, s⁻⁴.
     method : str
         Linearization method (DHLFM, the thesis's).
+    model : {"listing", "physical"}
+        The model (:func:`stochastic_objective`); ``physical`` adds the sag band's margins
+        to the (two-sided) stroke constraint.
 
     Examples
     --------
@@ -223,6 +262,7 @@ class StochasticProblem(DesignProblem):
     spectrum: Spectrum | None = None
     weight_D: float = 0.0
     method: str = "DHLFM"
+    model: str = "listing"
     margins: tuple[str, ...] = field(default=("stroke_margin_m",), init=False)
     v0_floor: bool = field(default=False, init=False)
     factor_names: tuple[str, ...] = field(default=STOCHASTIC_FACTORS, init=False)
@@ -236,8 +276,14 @@ class StochasticProblem(DesignProblem):
             raise ParameterError(f"weight_D: must be finite and >= 0 (got {self.weight_D})")
         if self.spectrum is None:
             self.spectrum = load("field")
+        if self.model != "listing":
+            self.margins = ("stroke_margin_m", "sag_min_margin_percent", "sag_max_margin_percent")
         self.objective_fn = functools.partial(
-            stochastic_objective, spectrum=self.spectrum, weight_D=self.weight_D, method=self.method
+            stochastic_objective,
+            spectrum=self.spectrum,
+            weight_D=self.weight_D,
+            method=self.method,
+            model=self.model,
         )
         self.design_map = functools.partial(
             stochastic_system, pressure_varied=PRESSURE_FACTOR in self.variables
