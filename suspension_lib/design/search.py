@@ -352,6 +352,32 @@ def random_start_optima(
     return RandomStarts(list(seeds), starts, optima)
 
 
+PLAUSIBLE_FACTOR_RANGE: tuple[float, float] = (0.2, 5.0)
+"""The factors a suspension engineer would build from the existing design (issue 13): an
+optimum with a factor outside this range removes or multiplies an element beyond a redesign."""
+
+
+def factor_range_violations(
+    factors: Mapping[str, float],
+    low: float = PLAUSIBLE_FACTOR_RANGE[0],
+    high: float = PLAUSIBLE_FACTOR_RANGE[1],
+) -> list[str]:
+    """The factors of an optimum outside ``[low, high]`` (:data:`PLAUSIBLE_FACTOR_RANGE`).
+
+    Examples
+    --------
+    >>> factor_range_violations({"k": 0.1, "T": 1.2, "V0": 7.0})
+    ['k × 0.1 (< 0.2)', 'V0 × 7 (> 5)']
+    """
+    out = []
+    for name, value in factors.items():
+        if value < low:
+            out.append(f"{name} × {value:.3g} (< {low:g})")
+        elif value > high:
+            out.append(f"{name} × {value:.3g} (> {high:g})")
+    return out
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -405,8 +431,10 @@ def local_minima(values: np.ndarray) -> list[tuple[int, int]]:
 __all__ = [
     "DesignOptimum",
     "RandomStarts",
+    "PLAUSIBLE_FACTOR_RANGE",
     "crossing_velocity",
     "differential_evolution_check",
+    "factor_range_violations",
     "factor_direction",
     "local_minima",
     "optimize_design",
