@@ -9,4 +9,5 @@ chapters:
   - file: book/chapters/ch5_indices
   - file: book/chapters/ch6_optimization
   - file: book/chapters/ch7_stochastic
+  - file: book/chapters/ch8_physical
   - file: book/api

@@ -72,6 +72,19 @@ def add_set_arguments(p: argparse.ArgumentParser, name_help: str = "bundled set 
     p.add_argument("--json", action="store_true", help="print JSON")
 
 
+def add_model_argument(p: argparse.ArgumentParser, choices: Sequence[str] | None = None) -> None:
+    """``--model listing|physical|physical-2dof`` (default the listing's model)."""
+    from suspension_lib.model.physical import MODELS
+
+    p.add_argument(
+        "--model",
+        choices=tuple(choices or MODELS),
+        default="listing",
+        help="listing (the thesis's, default), physical (gravity, sag, travel stops, "
+        "stick-slip) or physical-2dof (with the unsprung mass on the tyre)",
+    )
+
+
 def strict(value: Any, warnings: list[str], path: str = "") -> Any:
     """``value`` with every NaN or Infinity replaced by ``None`` and a warning naming it."""
     if isinstance(value, float) and not math.isfinite(value):

@@ -4,7 +4,11 @@
 
     suspension optimize frequency|time NAME|FILE [--vars k,V0,Fseal,T,Thyd] [--seed N]
                         [--max-nfev N] [--poll sequential|batched] [--set KEY=VALUE ...]
-                        [--json]
+                        [--model listing|physical|physical-2dof] [--json]
+
+``--model physical`` (or ``physical-2dof``) optimizes the physical model with the ride-height
+constraints beside the thesis's (:func:`suspension_lib.design.problem.chapter6_problem`); the
+result then carries the sag and the bottom-out margin at the optimum.
 
 ``--max-nfev`` bounds the whole run (pattern searches and random searches together).
 ``--poll batched`` evaluates the pattern search's 2n poll points (and the random points) in one
@@ -27,6 +31,7 @@ from suspension_lib.cli.common import (
     EXIT_FAILURE,
     _fail,
     _progress,
+    add_model_argument,
     add_set_arguments,
     emit,
     load_set_checked,
@@ -80,7 +85,12 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         _fail(f"--max-nfev: must be >= 1 (got {args.max_nfev})")
     if args.seed < 0:
         _fail(f"--seed: must be >= 0 (got {args.seed})")
-    problem = chapter6_problem(pset.system, args.domain, variables=variables)
+    if args.model != "listing" and args.poll == "batched":
+        _fail("--poll batched: the physical models have no batched objective (use sequential)")
+    try:
+        problem = chapter6_problem(pset.system, args.domain, variables=variables, model=args.model)
+    except (ParameterError, ValueError) as exc:
+        _fail(str(exc))
     bar = None
     if _progress() and not args.json:
         from tqdm import tqdm
@@ -104,7 +114,10 @@ def cmd_optimize(args: argparse.Namespace) -> int:
     factors = {k: opt.factors[k] for k in variables}
     warnings += degenerate_warnings(factors)
     if not opt.feasible:
-        warnings.append("infeasible: the optimum breaks a constraint of the listing (CONST)")
+        warnings.append(
+            "infeasible: the optimum breaks a constraint of the listing (CONST)"
+            + ("" if args.model == "listing" else " or of the ride height (sag band, bottom-out)")
+        )
     out = {
         "domain": args.domain,
         "parameter_set": pset.name,
@@ -120,7 +133,11 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         "degenerate": any(w.startswith("degenerate") for w in warnings),
         "improved_by_random_search": opt.improved_by_random_search,
         "poll": args.poll,
+        "model": args.model,
     }
+    if args.model != "listing":
+        for key in ("sag_m", "sag_percent", "bottom_out_margin_m"):
+            out[key] = float(opt.parts[key]) if key in opt.parts else None
     emit(out, args.json, warnings)
     return 0 if opt.feasible else EXIT_FAILURE
 
@@ -141,4 +158,5 @@ def add_parser(sub: Any) -> None:
         default="sequential",
         help="pattern-search polling: the thesis's sequential one, or all poll points at once",
     )
+    add_model_argument(p_opt)
     p_opt.set_defaults(func=cmd_optimize)

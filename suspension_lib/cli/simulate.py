@@ -29,6 +29,7 @@ from suspension_lib.cli.common import (
     _fail,
     _Parser,
     _progress,
+    add_model_argument,
     add_set_arguments,
     emit,
     load_set_checked,
@@ -60,18 +61,6 @@ def _physical_fields(res: Any) -> dict[str, float]:
         if getattr(res, key, None) is not None:
             out[key] = float(getattr(res, key))
     return out
-
-
-def _add_model(p: argparse.ArgumentParser) -> None:
-    from suspension_lib.model.physical import MODELS
-
-    p.add_argument(
-        "--model",
-        choices=MODELS,
-        default="listing",
-        help="listing (the thesis's, default), physical (gravity, sag, travel stops, "
-        "stick-slip) or physical-2dof (with the unsprung mass on the tyre)",
-    )
 
 
 def cmd_simulate_steady(args: argparse.Namespace) -> int:
@@ -188,14 +177,14 @@ def add_parser(sub: Any) -> None:
     p_ss.add_argument("--amplitude-mm", type=float, required=True, help="base amplitude Y [mm]")
     p_ss.add_argument("--frequency-hz", type=float, required=True, help="frequency f [Hz]")
     p_ss.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
-    _add_model(p_ss)
+    add_model_argument(p_ss)
     allow(p_ss)
     p_ss.set_defaults(func=cmd_simulate_steady)
 
     p_st = ssub.add_parser("step", help="velocity step, first compression stroke")
     add_set_arguments(p_st)
     p_st.add_argument("--velocity-m-s", type=float, required=True, help="initial velocity [m/s]")
-    _add_model(p_st)
+    add_model_argument(p_st)
     p_st.set_defaults(func=cmd_simulate_step)
 
     p_su = ssub.add_parser("surface", help="transmissibility over amplitude × frequency")
@@ -203,7 +192,7 @@ def add_parser(sub: Any) -> None:
     p_su.add_argument("--amplitudes-mm", required=True, metavar="LO:HI:N")
     p_su.add_argument("--frequencies-hz", required=True, metavar="LO:HI:N")
     p_su.add_argument("--stick", choices=("thesis", "karnopp"), default="thesis")
-    _add_model(p_su)
+    add_model_argument(p_su)
     p_su.add_argument(
         "--max-cases",
         type=int,

@@ -4,7 +4,13 @@
 
     suspension stochastic NAME|FILE --spectrum white|field|PATH
         [--method all|SLEM|HLEM|DHLEM|SLFM|HLFM|DHLFM]
-        [--case all|coulomb|quadratic|coulomb_quadratic] [--set KEY=VALUE]... [--json]
+        [--case all|coulomb|quadratic|coulomb_quadratic] [--set KEY=VALUE]...
+        [--model listing|physical|physical-2dof] [--json]
+
+``--model physical`` runs both on the one-mass physical model about its sag
+(:func:`suspension_lib.model.physical.about_equilibrium`: gravity balanced, the air spring's
+increment about the sag; the stops are not modelled) and adds ``sag_m`` and ``sag_percent``;
+``physical-2dof`` is refused (the linearizations have one mass).
 
 Runs the SM50 harmonic sweep ("true" response, :func:`.truth.true_response`) and the chosen
 equivalent linearizations (:func:`.linearization.linearize`) of the set, with the chosen
@@ -27,7 +33,7 @@ import sys
 from typing import Any
 
 from suspension_lib import params
-from suspension_lib.cli.common import emit, strict
+from suspension_lib.cli.common import add_model_argument, emit, strict
 from suspension_lib.params import ParameterError
 
 METHOD_CHOICES: tuple[str, ...] = ("all", "SLEM", "HLEM", "DHLEM", "SLFM", "HLFM", "DHLFM")
@@ -40,13 +46,14 @@ def run(
     method: str = "all",
     case: str = "all",
     assignments: list[str] | tuple[str, ...] = (),
+    model: str = "listing",
 ) -> dict[str, Any]:
     """The command's result as a JSON-ready dict (see the module docstring).
 
     Raises
     ------
     ParameterError
-        Unknown set, spectrum, method or case, or a bad ``--set``.
+        Unknown set, spectrum, method, case or model, or a bad ``--set``.
     """
     from suspension_lib import params
     from suspension_lib.stochastic import errors, linearization, spectra
@@ -62,8 +69,24 @@ def run(
         pset = pset.with_values(changes, reason="--set on the command line")
     spec = spectra.load(spectrum)
     methods = linearization.METHODS if method == "all" else (method,)
-    sm50 = truth.true_response(pset.system, spec, case)
-    results = linearization.linearize_all(pset.system, spec, case, methods)
+    system = pset.system
+    extra: dict[str, Any] = {"model": model}
+    if model not in ("listing", "physical"):
+        if model == "physical-2dof":
+            raise ParameterError("model: the linearizations have one mass (physical-2dof refused)")
+        raise ParameterError(f"model: must be listing or physical (got {model!r})")
+    if model == "physical":
+        from suspension_lib.model import physical
+
+        try:
+            physical.check_system(system)
+        except ValueError as exc:
+            raise ParameterError(str(exc)) from None
+        extra["sag_m"] = physical.static_sag_m(system)
+        extra["sag_percent"] = physical.sag_percent(system)
+        system = physical.about_equilibrium(system)
+    sm50 = truth.true_response(system, spec, case)
+    results = linearization.linearize_all(system, spec, case, methods)
     out: dict[str, Any] = {
         "parameter_set": pset.name,
         "spectrum": spec.name,
@@ -77,6 +100,7 @@ def run(
         },
         "methods": {},
         "errors": {},
+        **extra,
     }
     for m, res in results.items():
         out["methods"][m] = {
@@ -97,7 +121,7 @@ def cmd_stochastic(args: argparse.Namespace) -> int:
     """Print the result of :func:`run` (JSON with ``--json``, else a short table)."""
     from suspension_lib.params.limits import plausibility_warnings
 
-    out = run(args.name, args.spectrum, args.method, args.case, args.set)
+    out = run(args.name, args.spectrum, args.method, args.case, args.set, args.model)
     warnings = list(plausibility_warnings(params.load(args.name).system))
     if args.json:
         emit(out, True, warnings)
@@ -150,6 +174,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--method", default="all", metavar="|".join(METHOD_CHOICES))
     p.add_argument("--case", default="all", metavar="|".join(CASE_CHOICES))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override (SI)")
+    add_model_argument(p)
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_stochastic)
     return p

@@ -5,6 +5,11 @@
     suspension sweep NAME|FILE --objective NAME --vary KEY=LO:HI:N [--vary ...]
                      [--workers N | --scheduler ADDRESS] --out PATH [--resume]
                      [--option KEY=VALUE ...] [--max-cases N]
+                     [--model listing|physical|physical-2dof]
+
+``--model`` is the objective's ``model`` option (``--option model=...``): the frequency, time
+and stochastic objectives take it (:mod:`suspension_lib.design.objectives`); the listing's
+model is the default.
 
 Thin wrapper over :func:`suspension_lib.sweep.run_sweep`, with the objective looked up by
 name in :mod:`suspension_lib.cli.objectives`. Exit statuses:
@@ -31,7 +36,7 @@ import json
 import logging
 from typing import Any
 
-from suspension_lib.cli.common import RuntimeFailure, UsageError, _progress
+from suspension_lib.cli.common import RuntimeFailure, UsageError, _progress, add_model_argument
 from suspension_lib.params import ParameterError
 
 
@@ -92,6 +97,11 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         import distributed  # noqa: F401
 
         client_log.setLevel(logging.CRITICAL)
+    options = _parse_options(args.option)
+    if args.model != "listing":
+        if "model" in options and options["model"] != args.model:
+            raise _usage_error(f"--model {args.model} and --option model={options['model']} differ")
+        options["model"] = args.model
     try:
         result = objectives.run_named_sweep(
             pset,
@@ -104,7 +114,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             retries=args.retries,
             progress=_progress(),
             batch_size=args.batch_size,
-            options=_parse_options(args.option),
+            options=options,
             max_cases=args.max_cases,
             check_options=True,
         )
@@ -229,6 +239,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         metavar="N",
         help=f"largest grid run, designs and values of one key (default {MAX_CASES})",
     )
+    add_model_argument(p)
     p.add_argument("--list-objectives", action="store_true", help="print the registered objectives")
     p.set_defaults(func=cmd_sweep)
     return p

@@ -157,8 +157,16 @@ class DesignProblem:
             except ParameterError:
                 self._cache[key] = {"objective": INVALID_OBJECTIVE}
             else:
-                self._store(key, self.evaluate_system(system))
+                self._store(key, self._evaluate_or_invalid(system))
         return self._cache[key]
+
+    def _evaluate_or_invalid(self, system: SystemParams) -> dict[str, float]:
+        """:meth:`evaluate_system`, or INVALID_OBJECTIVE when the objective finds the design
+        unusable (a ParameterError: e.g. the physical model's sag past the travel)."""
+        try:
+            return self.evaluate_system(system)
+        except ParameterError:
+            return {"objective": INVALID_OBJECTIVE}
 
     def evaluate_many(self, xs: Sequence[Sequence[float]]) -> list[dict[str, float]]:
         """:meth:`evaluate` of many designs, the new ones together in one batched call.
@@ -196,7 +204,7 @@ class DesignProblem:
                 self._store(key, result)
         else:
             for key, system in new.items():
-                self._store(key, self.evaluate_system(system))
+                self._store(key, self._evaluate_or_invalid(system))
         return [self._cache[self._key(x)] for x in xs]
 
     def within_bounds(self, x: Sequence[float]) -> bool:

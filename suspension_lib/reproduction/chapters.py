@@ -173,6 +173,15 @@ CHAPTERS: tuple[Chapter, ...] = (
         ("params", "spectra", "thesis"),
         sets={"param_set": "system"},
     ),
+    Chapter(
+        "ch8",
+        "ch8_physical",
+        "Beyond the listing: a physical model",
+        8,
+        ("params", "physical", "procedures", "spectra", "thesis"),
+        sets={"frequency_set": "system", "time_set": "system", "stochastic_set": "system"},
+        alternatives=_TIME_MASS,
+    ),
 )
 """Every chapter of the book, built or pending, in reading order."""
 
@@ -193,7 +202,7 @@ def get(name: str) -> Chapter:
     >>> chapters.get("ch9")
     Traceback (most recent call last):
         ...
-    KeyError: 'ch9: unknown chapter; chapters: ch2, ch3, ch4, ch5, ch6, ch7'
+    KeyError: 'ch9: unknown chapter; chapters: ch2, ch3, ch4, ch5, ch6, ch7, ch8'
     """
     for chapter in CHAPTERS:
         if name in (chapter.key, chapter.stem, str(chapter.thesis_chapter)):
@@ -211,6 +220,6 @@ def available() -> list[Chapter]:
     --------
     >>> from suspension_lib.reproduction import chapters
     >>> [c.key for c in chapters.available()]
-    ['ch2', 'ch3', 'ch4', 'ch5', 'ch6', 'ch7']
+    ['ch2', 'ch3', 'ch4', 'ch5', 'ch6', 'ch7', 'ch8']
     """
     return [c for c in CHAPTERS if c.available]
