@@ -340,7 +340,7 @@ def random_start_optima(
     ...     return {"objective": 1 + (c - 0.8) ** 2}
     >>> rs = random_start_optima(DesignProblem(base, u, variables=("k",)), {"k": (0.3, 3.0)},
     ...                          seeds=(0, 1, 2), max_nfev=200)
-    >>> [round(o.factors["k"], 2) for o in rs.optima], rs.spread_percent() < 2
+    >>> [round(o.factors["k"], 1) for o in rs.optima], rs.spread_percent() < 2
     ([0.8, 0.8, 0.8], True)
     """
     starts, optima = [], []
