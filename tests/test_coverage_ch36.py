@@ -211,7 +211,8 @@ def test_optimize_design_from_a_start():
     plain = optimize_design(problem, max_nfev=200)
     moved = optimize_design(problem, max_nfev=200, start={"k": 1.3})
     assert moved.factors["k"] == pytest.approx(0.8, abs=0.01)
-    assert moved.objective_initial == plain.objective_initial  # U at all factors 1.0
+    assert plain.objective_initial == pytest.approx(0.04)  # U at all factors 1.0
+    assert moved.objective_initial == pytest.approx(0.25)  # U at the start k = 1.3
 
 
 def test_chapter6_problem_accepts_a_perturbed_start():
