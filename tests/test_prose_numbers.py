@@ -26,8 +26,6 @@ ALLOWED = {
     ("ch3", "15.7"): "Appendix I, Table I.1 scaling (thesis value).",
     ("ch3", "0.3185"): "Appendix I, pot 45 setting (thesis value).",
     ("ch3", "38.1"): "Table 3.1 amplitude of rows 3 and 6 (thesis input).",
-    ("ch3", "5 %"): "Pinned tolerance of the fork rows (data/thesis/tolerances.csv).",
-    ("ch3", "10 %"): "Pinned tolerance of the shock rows (data/thesis/tolerances.csv).",
     ("ch5", "0.1"): "OPTF listing constant: the air-spring secant over 0.1 ft.",
     ("ch5", "6.35"): "OPTF listing amplitudes, first value (thesis input).",
     ("ch5", "25.4"): "OPTF listing amplitudes, last value (thesis input).",
@@ -41,6 +39,10 @@ ALLOWED = {
     ("ch7", "0.3048"): "Definition of the foot (unit conversion).",
     ("ch7", "1.0"): "Start of every design factor (listing).",
     ("ch7", "95 %"): "Confidence level of the Monte Carlo intervals (a chosen convention).",
+    ("ch8", "12.5"): "The thesis's change frequency of Figs. 7.10-7.13 (thesis value).",
+    ("ch8", "0.5"): "Low end of the listing's frequency range 0.5-20 Hz (listing input).",
+    ("ch8", "1.0"): "Start of every design factor (listing).",
+    ("ch8", "2 %"): "Issue 13's robustness criterion for the five seeds (a chosen convention).",
 }
 
 # Cross-references: "Fig. 4.1", "Figs. 7.10–7.13", "Tables 6.1, 7.4", "eqs. 2.42–2.50, 4.3",
