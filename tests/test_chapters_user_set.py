@@ -3,7 +3,7 @@
 A user set is made the way a user makes one (``suspension params new`` from a bundled set with
 the mass changed; for chapter 3, whose sets are damper sets that ``params new`` does not make, a
 copy of the bundled fork and shock files under a new name with one value changed). Every
-chapter ch2-ch7 is then run with it through ``pipeline.run_chapter`` with budgets small enough
+chapter ch2-ch8 is then run with it through ``pipeline.run_chapter`` with budgets small enough
 for a test; each run must succeed, write strict JSON and record the
 user set by name, file and SHA-256.
 """
@@ -60,6 +60,12 @@ def user_sets(tmp_path_factory) -> dict[str, Path]:
         "stochastic": _new_set(folder, "light_stochastic", "stochastic", "mass_kg=30"),
         "fork": _damper_copy(folder, "betor_fork", "my_fork", "viscosity_Pa_s", "0.01"),
         "shock": _damper_copy(folder, "works_shock", "my_shock", "discharge_coefficient", "0.7"),
+        "fork-physical": _damper_copy(
+            folder, "betor_fork_physical", "my_fork_physical", "discharge_coefficient", "0.65"
+        ),
+        "shock-physical": _damper_copy(
+            folder, "works_shock_physical", "my_shock_physical", "discharge_coefficient", "0.65"
+        ),
     }
 
 
@@ -71,6 +77,8 @@ def _parameters(key: str, sets: dict[str, Path]) -> dict[str, str]:
         "ch3": {
             "fork_set": str(sets["fork"]),
             "shock_set": str(sets["shock"]),
+            "fork_physical_set": str(sets["fork-physical"]),
+            "shock_physical_set": str(sets["shock-physical"]),
             "max_step_s": "1e-4",
         },
         "ch4": {
@@ -102,17 +110,37 @@ def _parameters(key: str, sets: dict[str, Path]) -> dict[str, str]:
             "mc_transient_s": "0.5",
             "mc_step_s": "1e-3",
         },
+        "ch8": {
+            **both,
+            "stochastic_set": str(sets["stochastic"]),
+            "time_mass_alternative": "",
+            "max_nfev": "10",
+            "de_maxiter": "1",
+            "de_popsize": "2",
+            "robustness_seeds": "[0, 1]",
+            "robustness_max_nfev": "5",
+        },
     }[key]
 
 
 #: The user set each chapter's set parameters name.
 USED = {
     "ch2": {"param_sets": ("time", "frequency")},
-    "ch3": {"fork_set": ("fork",), "shock_set": ("shock",)},
+    "ch3": {
+        "fork_set": ("fork",),
+        "shock_set": ("shock",),
+        "fork_physical_set": ("fork-physical",),
+        "shock_physical_set": ("shock-physical",),
+    },
     "ch4": {"frequency_set": ("frequency",), "time_set": ("time",)},
     "ch5": {"frequency_set": ("frequency",), "time_set": ("time",)},
     "ch6": {"frequency_set": ("frequency",), "time_set": ("time",)},
     "ch7": {"param_set": ("stochastic",)},
+    "ch8": {
+        "frequency_set": ("frequency",),
+        "time_set": ("time",),
+        "stochastic_set": ("stochastic",),
+    },
 }
 
 

@@ -215,9 +215,7 @@ def run_record(chapter: Chapter, parameters: Mapping[str, Any]) -> dict[str, Any
         for item in value if isinstance(value, list) else [value]:
             obj = _load(kind, item)
             path = getattr(obj, "source_path", None)
-            if kind == "system":
-                values = {r["key"]: {"value": r["value"], "unit": r["unit"]} for r in obj.rows()}
-            elif kind in ("fork", "shock"):
+            if hasattr(obj, "rows"):  # system and damper sets: every value with its unit
                 values = {r["key"]: {"value": r["value"], "unit": r["unit"]} for r in obj.rows()}
             else:
                 values = {}
