@@ -316,7 +316,7 @@ class RandomStarts:
         return min(pool, key=lambda o: o.objective_final)
 
     def spread_percent(self) -> float:
-        """(max − min) of the final objectives over |min|, %: robust when ≤ 2 (issue 13)."""
+        """(max − min) of the final objectives over abs(min), %: robust when ≤ 2 (issue 13)."""
         u = self.objectives
         return float(100.0 * (u.max() - u.min()) / abs(u.min())) if u.min() != 0 else math.inf
 
