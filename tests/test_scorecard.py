@@ -149,7 +149,7 @@ def test_summary_counts_only_independent_predictions(tmp_path):
     page = scorecard.render_markdown(written.parent)
     row = next(line for line in page.splitlines() if line.startswith("| ch2"))
     cells = [c.strip() for c in row.strip("|").split("|")]
-    assert cells[1:7] == ["1", "1", "0", "4", "0", "0"]  # independent apart from the rest
+    assert cells[1:6] == ["1", "1", "0", "4 / 0 / 0", "0 / 0 / 0"]  # independent apart
     assert "<svg" in page and "sc-verdict" in page
     n = scorecard.counts(claims)
     assert n["independent"][scorecard.REPRODUCED] == 1

@@ -391,7 +391,7 @@ def unreproducible_claims(chapter: str) -> list[Claim]:
     >>> from suspension_lib.reproduction.scorecard import unreproducible_claims
     >>> rows = unreproducible_claims("ch3")
     >>> rows[0].id, rows[0].verdict
-    ('checklist/table_3_1_experimental', 'not reproducible')
+    ('checklist/fig_3_9', 'not reproducible')
     >>> unreproducible_claims("ch2")
     []
     """
@@ -757,13 +757,13 @@ def render_markdown(results: str | Path | None = None) -> str:
     >>> page.splitlines()[0]
     '# Reproduction scorecard'
     >>> sum("| pending |" in line for line in page.splitlines())
-    6
+    7
     """
     folder = Path(results) if results is not None else results_dir()
     summary = [
         "| Chapter | Reproduced | Deviates | Not reproducible "
-        "| Other: agree | Other: disagree | Other: n. r. | Beyond the thesis |",
-        "|---|---|---|---|---|---|---|---|",
+        "| Other: agree / disagree / n. r. | Beyond the thesis: agree / disagree / n. r. |",
+        "|---|---|---|---|---|---|",
     ]
     chart_rows: list[tuple[str, dict[str, int]]] = []
     kinds_total = {key: dict.fromkeys(VERDICTS, 0) for key in (*KINDS, "degenerate", "beyond")}
@@ -772,19 +772,19 @@ def render_markdown(results: str | Path | None = None) -> str:
         path = folder / f"{chapter.key}.json"
         title = f"{chapter.key}: {chapter.title}"
         if not path.is_file():
-            summary.append(f"| {title} | {PENDING} | — | — | — | — | — | — |")
+            summary.append(f"| {title} | {PENDING} | — | — | — | — |")
             continue
         document, claims = read_results(path)
         n = counts(claims)
-        ind, other = n["independent"], n["other"]
+        ind, other, beyond = n["independent"], n["other"], n["beyond"]
         for key in kinds_total:
             for v in VERDICTS:
                 kinds_total[key][v] += n[key][v]
         chart_rows.append((chapter.key, ind))
         summary.append(
             f"| {title} | {ind[REPRODUCED]} | {ind[DEVIATES]} | {ind[NOT_REPRODUCIBLE]} "
-            f"| {other[REPRODUCED]} | {other[DEVIATES]} | {other[NOT_REPRODUCIBLE]} "
-            f"| {sum(n['beyond'].values())} |"
+            f"| {other[REPRODUCED]} / {other[DEVIATES]} / {other[NOT_REPRODUCIBLE]} "
+            f"| {beyond[REPRODUCED]} / {beyond[DEVIATES]} / {beyond[NOT_REPRODUCIBLE]} |"
         )
         sections += ["", f"## {title}", ""]
         sets = document.get("parameter_sets")
