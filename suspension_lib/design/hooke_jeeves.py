@@ -32,6 +32,15 @@ Exterior penalty (eq. 6.4)
     With ``keep_feasible`` the search never leaves the feasible region once inside it
     (a violating trial point counts as worse), so a feasible start stays feasible.
 
+Hard bounds (optional, off by default)
+    With ``bounds=(lower, upper)`` every trial point of the pattern search (exploratory
+    and pattern moves) is *projected* onto the box (each coordinate clipped to
+    ``[lower_i, upper_i]``), and the random points are clipped the same way, so no
+    evaluated point ever leaves the box; a projected trial that coincides with the base is
+    not an improvement, so a variable pressed against a bound stays there. The start is
+    clipped too. Without ``bounds`` the search is exactly the unbounded one (the thesis
+    reproduction): the projection is not applied at all.
+
 Random search
     Around the optimum, ``n_shots`` rounds of ``n_tests`` points drawn uniformly (seeded)
     in a box of half-width ``half_width``; a point better than the optimum restarts the
@@ -49,6 +58,9 @@ import numpy as np
 
 Objective = Callable[[np.ndarray], float]
 Constraint = Callable[[np.ndarray], float]
+Bounds = tuple[float | Sequence[float], float | Sequence[float]]
+"""``(lower, upper)`` of a box, a scalar or one value per variable."""
+
 Prefetch = Callable[[list[np.ndarray]], None]
 """``fn(points)``: evaluate these points together ahead of the single calls of the objective
 (which then read them from a cache); a pure speed-up, it must not change any value."""
@@ -61,6 +73,33 @@ complete poll of all 2n points at once."""
 def _check_poll(poll: str) -> None:
     if poll not in POLLS:
         raise ValueError(f"poll: must be one of {', '.join(POLLS)} (got {poll!r})")
+
+
+def box_projection(
+    bounds: Bounds | None, n: int
+) -> Callable[[np.ndarray], np.ndarray] | None:
+    """The projection onto the box ``bounds = (lower, upper)`` of ``n`` variables, or
+    ``None`` without bounds (module docstring, *Hard bounds*).
+
+    Examples
+    --------
+    >>> project = box_projection((0.2, 5.0), 2)
+    >>> project(np.array([0.1, 7.0])).tolist()
+    [0.2, 5.0]
+    >>> box_projection(None, 2) is None
+    True
+    """
+    if bounds is None:
+        return None
+    lo = np.broadcast_to(np.asarray(bounds[0], dtype=float), (n,)).copy()
+    hi = np.broadcast_to(np.asarray(bounds[1], dtype=float), (n,)).copy()
+    if not np.all(lo <= hi):
+        raise ValueError(f"bounds: need lower <= upper (got {lo.tolist()}, {hi.tolist()})")
+
+    def project(x: np.ndarray) -> np.ndarray:
+        return np.clip(x, lo, hi)
+
+    return project
 
 
 @dataclass
@@ -187,6 +226,7 @@ def hooke_jeeves(
     keep_feasible: bool = True,
     poll: str = "sequential",
     prefetch: Prefetch | None = None,
+    bounds: Bounds | None = None,
 ) -> OptimizeResult:
     """Minimize ``fun`` by Hooke-Jeeves pattern search (see the module docstring).
 
@@ -213,6 +253,9 @@ def hooke_jeeves(
     prefetch : callable, optional
         With ``poll="batched"``: ``fn(points)`` evaluates the new points of a poll together
         (at most the evaluations left in the budget), before ``fun`` is called on each.
+    bounds : (lower, upper), optional
+        Hard bounds: every trial point is projected onto this box (module docstring);
+        ``None`` (default) is the unbounded search.
 
     Returns
     -------
@@ -231,10 +274,23 @@ def hooke_jeeves(
     ...                  step=0.5, min_step=1e-4, poll="batched")
     >>> [round(float(v), 3) for v in b.x], b.success
     ([1.0, -2.0], True)
+    >>> c = hooke_jeeves(lambda x: (x[0] - 1.0) ** 2 + (x[1] + 2.0) ** 2, [0.5, 0.5],
+    ...                  step=0.5, min_step=1e-4, bounds=(0.2, 5.0))
+    >>> [round(float(v), 3) for v in c.x]  # x_2 held at its lower bound
+    [1.0, 0.2]
     """
     _check_poll(poll)
     x = np.asarray(x0, dtype=float).copy()
     n = x.size
+    project = box_projection(bounds, n)
+    if project is None:
+
+        def clip(point: np.ndarray) -> np.ndarray:
+            return point
+
+    else:
+        clip = project
+        x = clip(x)
     steps = np.broadcast_to(np.asarray(step, dtype=float), (n,)).copy()
     tol = np.broadcast_to(np.asarray(min_step, dtype=float), (n,)).copy()
     if not 0.0 < reduction < 1.0:
@@ -257,6 +313,7 @@ def hooke_jeeves(
             for sign in (1.0, -1.0):
                 trial = point.copy()
                 trial[i] += sign * steps[i]
+                trial = clip(trial)
                 ft = value(trial, feasible)
                 if ft < best:
                     point, best = trial, ft
@@ -271,7 +328,7 @@ def hooke_jeeves(
             for sign in (1.0, -1.0):
                 trial = base.copy()
                 trial[i] += sign * steps[i]
-                points.append(trial)
+                points.append(clip(trial))
         return points
 
     def fetch(points: list[np.ndarray]) -> None:
@@ -319,7 +376,7 @@ def hooke_jeeves(
                 feasible = feasible or not constraints or is_feasible(base, constraints)
                 nit += 1
                 history.append((base.copy(), f_base))
-                jump = base + (base - previous)
+                jump = clip(base + (base - previous))
                 if poll == "batched":  # the jump and its poll in one call
                     fetch([jump, *poll_points(jump)])
                 new, f_new = explore(jump, value(jump, feasible), feasible)
@@ -349,6 +406,7 @@ def random_search(
     lower: float | Sequence[float] | None = None,
     max_nfev: int | None = None,
     prefetch: Prefetch | None = None,
+    upper: float | Sequence[float] | None = None,
 ) -> OptimizeResult:
     """Evaluate seeded uniform random points in a box around ``center``.
 
@@ -366,6 +424,8 @@ def random_search(
         Seed of :func:`numpy.random.default_rng`; same seed, same points.
     lower : float or sequence, optional
         Lower clip of the sampled points (e.g. 0 for non-negative factors).
+    upper : float or sequence, optional
+        Upper clip of the sampled points (with ``lower``: the hard bounds of :func:`seek`).
     max_nfev : int, optional
         Most evaluations, the centre included (the points are drawn as without it, so a
         smaller budget takes a prefix of the same sequence).
@@ -395,6 +455,8 @@ def random_search(
             x = c + w * rng.uniform(-1.0, 1.0, size=c.shape)
             if lower is not None:
                 x = np.maximum(x, lower)
+            if upper is not None:
+                x = np.minimum(x, upper)
             points.append(x)
     if prefetch is not None:
         prefetch([c, *points])
@@ -427,6 +489,7 @@ def seek(
     max_total_nfev: int | None = None,
     poll: str = "sequential",
     prefetch: Prefetch | None = None,
+    bounds: Bounds | None = None,
 ) -> OptimizeResult:
     """Hooke-Jeeves, then a random search around the optimum, restarting when it finds better.
 
@@ -437,7 +500,9 @@ def seek(
     The steps are fractions of the estimated range ``rmax - rmin`` (OPTF's F and G); the
     random box has the half-width of that range. As in :func:`hooke_jeeves`, a feasible
     optimum is only replaced by a feasible random point. RMIN/RMAX are not hard bounds (the
-    thesis's optima lie far outside [0.5, 1.5]): they only scale the search.
+    thesis's optima lie far outside [0.5, 1.5]): they only scale the search. ``bounds`` are
+    hard bounds (module docstring): both searches stay inside that box; ``None`` (default)
+    is the unbounded search of the thesis reproduction.
 
     Examples
     --------
@@ -448,9 +513,15 @@ def seek(
     ...          poll="batched")
     >>> round(float(b.x[0]), 2)
     1.2
+    >>> c = seek(lambda x: (x[0] - 1.2) ** 2, [1.0], 0.5, 1.5, bounds=(0.2, 1.1))
+    >>> round(float(c.x[0]), 2)
+    1.1
     """
     _check_poll(poll)
     batched = prefetch if poll == "batched" else None
+    if bounds is not None:
+        box_projection(bounds, np.size(x0))  # validate
+    clip_lo, clip_hi = (None, None) if bounds is None else bounds
     lo = np.asarray(rmin, dtype=float)
     hi = np.asarray(rmax, dtype=float)
     span = np.broadcast_to(hi - lo, np.shape(x0))
@@ -471,6 +542,7 @@ def seek(
         penalty_weight=penalty_weight,
         poll=poll,
         prefetch=batched,
+        bounds=bounds,
     )
     total += result.nfev
     improved = False
@@ -493,6 +565,8 @@ def seek(
             seed=seed + restart,
             max_nfev=None if max_total_nfev is None else max_total_nfev - total,
             prefetch=batched,
+            lower=clip_lo,
+            upper=clip_hi,
         )
         total += probe.nfev
         if not probe.fun < result.fun or restart == max_restarts:
@@ -511,6 +585,7 @@ def seek(
             penalty_weight=penalty_weight,
             poll=poll,
             prefetch=batched,
+            bounds=bounds,
         )
         total += again.nfev
         if again.fun < result.fun:

@@ -62,7 +62,9 @@ def frequency_objective(
         ``objective`` (U_f), ``max_travel_m`` (largest ``|z|`` of the runs; physical: about
         the sag), ``if_first`` and ``if_last`` (I_f at the smallest and largest
         amplitude), ``tr_fundamental_max``, ``tr_high_max``; physical models also
-        :func:`ride_height_parts`.
+        :func:`ride_height_parts` and the split of U_f (:func:`frequency_objective_split`):
+        ``uf_fundamental_part`` (the trapezoid of TR(f1)) and ``uf_high_part`` (of the
+        weighted 100·D·TR(8·f1)).
 
     Examples
     --------
@@ -74,7 +76,33 @@ def frequency_objective(
     if physical_model.check_model(model) == "listing":
         return frequency_objectives([system], base=base, stick=stick)[0]
     r = indices.frequency_index(system, base, stick, model=model, physical=physical)
-    return {**_frequency_parts(r), **ride_height_parts(system, model, physical)}
+    return {
+        **_frequency_parts(r),
+        **frequency_objective_split(r),
+        **ride_height_parts(system, model, physical),
+    }
+
+
+def frequency_objective_split(r: indices.FrequencyIndexResult) -> dict[str, float]:
+    """U_f (eq. 6.1) split into its two terms: the trapezoid of TR(f1) (the resonance) and
+    the trapezoid of the weighted D·100·TR(8·f1) (the high frequency); they add up to U_f.
+
+    The trapezoid is linear, so each term is U_f times its share of the summed index.
+
+    Examples
+    --------
+    >>> from suspension_lib import params
+    >>> r = indices.frequency_index(params.load("optf").system)
+    >>> parts = frequency_objective_split(r)
+    >>> round(parts["uf_fundamental_part"] + parts["uf_high_part"], 4) == round(r.objective, 4)
+    True
+    """
+    total = float(np.sum(r.index[:-1] + r.index[1:]))
+    share = float(np.sum(r.tr_fundamental[:-1] + r.tr_fundamental[1:])) / total if total else 0.0
+    return {
+        "uf_fundamental_part": r.objective * share,
+        "uf_high_part": r.objective * (1.0 - share),
+    }
 
 
 def _frequency_parts(r: indices.FrequencyIndexResult) -> dict[str, float]:
@@ -295,6 +323,7 @@ __all__ = [
     "CHAPTER6_OBJECTIVES",
     "bottom_out_margin_m",
     "frequency_objective",
+    "frequency_objective_split",
     "frequency_objectives",
     "ride_height_parts",
     "static_evaluator",

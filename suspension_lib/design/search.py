@@ -98,6 +98,7 @@ def optimize_design(
     max_total_nfev: int | None = None,
     poll: str = "sequential",
     start: Mapping[str, float] | None = None,
+    bounds: tuple[float, float] | None = None,
 ) -> DesignOptimum:
     """Minimize the problem's objective from all factors 1.0 (the thesis's XSTRT).
 
@@ -128,6 +129,12 @@ def optimize_design(
     start : mapping, optional
         Factor → starting value for the varied factors (default: all 1.0, the thesis's);
         ``objective_initial`` is then the objective there (:func:`random_start_optima`).
+    bounds : (low, high), optional
+        Hard bounds of every varied factor, e.g. :data:`PLAUSIBLE_FACTOR_RANGE`: the pattern
+        search projects its trial points onto the box and the random search clips its
+        points to it (:mod:`suspension_lib.design.hooke_jeeves`, *Hard bounds*); a start
+        outside is clipped. ``None`` (default) is the thesis's unbounded search, unchanged.
+        :func:`active_bounds` names the factors that end on a bound.
 
     Returns
     -------
@@ -147,11 +154,20 @@ def optimize_design(
     ...                        poll="batched")
     >>> round(fast.factors["k"], 2)
     0.8
+    >>> boxed = optimize_design(DesignProblem(base, u, variables=("k",)), max_nfev=200,
+    ...                         bounds=(0.9, 5.0))
+    >>> round(boxed.factors["k"], 2), active_bounds(boxed.factors, ("k",), (0.9, 5.0))
+    (0.9, {'k': 'lower'})
     """
     if poll not in hooke_jeeves.POLLS:
         raise ParameterError(f"poll: must be one of {', '.join(hooke_jeeves.POLLS)} (got {poll!r})")
     n = len(problem.variables)
     x0 = np.ones(n) if start is None else np.array([float(start[v]) for v in problem.variables])
+    if bounds is not None:
+        low, high = (float(b) for b in bounds)
+        if not 0.0 <= low <= high:
+            raise ParameterError(f"bounds: need 0 <= low <= high (got {bounds})")
+        x0 = np.clip(x0, low, high)
     start_value = problem.objective(x0)
     t0 = time.perf_counter()
     calls0 = problem.evaluations
@@ -177,6 +193,7 @@ def optimize_design(
             max_total_nfev=max_total_nfev,
             poll=poll,
             prefetch=prefetch,
+            bounds=bounds,
         )
     elif method == "hooke_jeeves":
         res = hooke_jeeves.hooke_jeeves(
@@ -189,6 +206,7 @@ def optimize_design(
             penalty_weight=penalty_weight,
             poll=poll,
             prefetch=prefetch,
+            bounds=bounds,
         )
     else:
         raise ParameterError(f"method: must be seek or hooke_jeeves (got {method!r})")
@@ -401,6 +419,31 @@ def factor_range_violations(
     return out
 
 
+def active_bounds(
+    factors: Mapping[str, float],
+    variables: Sequence[str],
+    bounds: tuple[float, float] = PLAUSIBLE_FACTOR_RANGE,
+    rtol: float = 1e-9,
+) -> dict[str, str]:
+    """The varied factors of an optimum that sit on a bound of the box: name → ``"lower"``
+    or ``"upper"`` (a bounded search's active bounds, reported by name).
+
+    Examples
+    --------
+    >>> active_bounds({"k": 1.3, "T": 0.2, "V0": 5.0, "P0": 1.0}, ("k", "T", "V0"))
+    {'T': 'lower', 'V0': 'upper'}
+    """
+    low, high = bounds
+    out = {}
+    for name in variables:
+        value = float(factors[name])
+        if math.isclose(value, low, rel_tol=rtol, abs_tol=1e-12):
+            out[name] = "lower"
+        elif math.isclose(value, high, rel_tol=rtol, abs_tol=1e-12):
+            out[name] = "upper"
+    return out
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -455,6 +498,7 @@ __all__ = [
     "DesignOptimum",
     "RandomStarts",
     "PLAUSIBLE_FACTOR_RANGE",
+    "active_bounds",
     "crossing_velocity",
     "differential_evolution_check",
     "factor_range_violations",
