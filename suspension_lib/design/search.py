@@ -338,6 +338,41 @@ class RandomStarts:
         u = self.objectives
         return float(100.0 * (u.max() - u.min()) / abs(u.min())) if u.min() != 0 else math.inf
 
+    def distinct_minima(
+        self, objective_rtol: float = 0.02, factor_rtol: float = 0.05
+    ) -> list[dict[str, Any]]:
+        """The seeds' optima grouped into distinct minima, lowest objective first.
+
+        An optimum joins a group when its objective is within ``objective_rtol`` of the
+        group's first (lowest) one and every factor within ``factor_rtol`` of its factors.
+        Each group: ``objective`` and ``factors`` of its lowest member, ``seeds``.
+
+        Examples
+        --------
+        >>> def opt(u, k):
+        ...     return DesignOptimum("hooke_jeeves", {"k": k}, 2.0, u, 10, 0.0, {}, True)
+        >>> rs = RandomStarts([0, 1, 2], [{}, {}, {}], [opt(1.0, 0.5), opt(1.3, 2.0), opt(1.005, 0.51)])
+        >>> [(m["objective"], m["seeds"]) for m in rs.distinct_minima()]
+        [(1.0, [0, 2]), (1.3, [1])]
+        """
+        order = sorted(range(len(self.optima)), key=lambda i: self.optima[i].objective_final)
+        groups: list[dict[str, Any]] = []
+        for i in order:
+            o = self.optima[i]
+            for g in groups:
+                same_u = math.isclose(o.objective_final, g["objective"], rel_tol=objective_rtol)
+                same_x = all(
+                    math.isclose(o.factors[f], v, rel_tol=factor_rtol) for f, v in g["factors"].items()
+                )
+                if same_u and same_x:
+                    g["seeds"].append(self.seeds[i])
+                    break
+            else:
+                groups.append(
+                    {"objective": o.objective_final, "factors": dict(o.factors), "seeds": [self.seeds[i]]}
+                )
+        return groups
+
     def factor_range(self) -> dict[str, tuple[float, float]]:
         """The smallest and largest value of each factor over the seeds' optima."""
         names = self.optima[0].factors
