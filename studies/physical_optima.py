@@ -16,7 +16,8 @@ objectives, the distinct minima found, the git commit and the date. Chapter 8 lo
 
 Usage::
 
-    nice python studies/physical_optima.py [--max-nfev 1500] [--json studies/results/physical_optima.json]
+    nice python studies/physical_optima.py [--max-nfev 1500]
+        [--json studies/results/physical_optima.json]
 """
 
 from __future__ import annotations
@@ -101,13 +102,20 @@ def main(argv: list[str] | None = None) -> dict:
         "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         "git_commit": git("rev-parse", "HEAD"),
         "git_dirty": bool(git("status", "--porcelain", "--", "suspension_lib", "studies")),
-        "machine": {"python": platform.python_version(), "cpu_count": os.cpu_count(),
-                    "numba_threads": os.environ.get("NUMBA_NUM_THREADS")},
+        "machine": {
+            "python": platform.python_version(),
+            "cpu_count": os.cpu_count(),
+            "numba_threads": os.environ.get("NUMBA_NUM_THREADS"),
+        },
         "bounds": list(bounds),
         "start_box": {f: list(b) for f, b in START_BOX.items()},
         "seeds": list(SEEDS),
-        "budget": {"method": "seek", "max_nfev_per_start": args.max_nfev,
-                   "de_maxiter": args.de_maxiter, "de_popsize": args.de_popsize},
+        "budget": {
+            "method": "seek",
+            "max_nfev_per_start": args.max_nfev,
+            "de_maxiter": args.de_maxiter,
+            "de_popsize": args.de_popsize,
+        },
         "robust_spread_percent": 2.0,
         "problems": {},
     }
@@ -117,13 +125,28 @@ def main(argv: list[str] | None = None) -> dict:
         variables = tuple(problem.variables)
         t0 = time.perf_counter()
         starts = search.random_start_optima(
-            problem, {f: START_BOX[f] for f in variables}, seeds=SEEDS, method="seek",
-            max_nfev=args.max_nfev, max_total_nfev=args.max_nfev, bounds=bounds,
+            problem,
+            {f: START_BOX[f] for f in variables},
+            seeds=SEEDS,
+            method="seek",
+            max_nfev=args.max_nfev,
+            max_total_nfev=args.max_nfev,
+            bounds=bounds,
         )
         de = design.differential_evolution_check(
-            problem, {f: (max(bounds[0], problem.v0_factor_min) if f == "V0" and problem.v0_floor
-                          else bounds[0], bounds[1]) for f in variables},
-            seed=0, maxiter=args.de_maxiter, popsize=args.de_popsize,
+            problem,
+            {
+                f: (
+                    max(bounds[0], problem.v0_factor_min)
+                    if f == "V0" and problem.v0_floor
+                    else bounds[0],
+                    bounds[1],
+                )
+                for f in variables
+            },
+            seed=0,
+            maxiter=args.de_maxiter,
+            popsize=args.de_popsize,
         )
         feasible = [o for o in starts.optima if o.feasible]
         spread = starts.spread_percent()
@@ -137,16 +160,23 @@ def main(argv: list[str] | None = None) -> dict:
             "feasible_runs": len(feasible),
             "robust": bool(spread <= out["robust_spread_percent"] and len(feasible) == len(SEEDS)),
             "minima": [
-                {"objective": m["objective"], "factors": {f: m["factors"][f] for f in variables},
-                 "seeds": m["seeds"]}
+                {
+                    "objective": m["objective"],
+                    "factors": {f: m["factors"][f] for f in variables},
+                    "seeds": m["seeds"],
+                }
                 for m in starts.distinct_minima()
             ],
             "differential_evolution": optimum_record(de, variables, bounds),
             "seconds": round(time.perf_counter() - t0, 1),
         }
-        print(f"{dom}: " + ", ".join(f"{u:.4g}" for u in starts.objectives)
-              + f" (spread {spread:.2f} %), DE {de.objective_final:.4g} feasible {de.feasible}, "
-              f"{time.perf_counter() - t0:.0f} s", flush=True)
+        print(
+            f"{dom}: "
+            + ", ".join(f"{u:.4g}" for u in starts.objectives)
+            + f" (spread {spread:.2f} %), DE {de.objective_final:.4g} feasible {de.feasible}, "
+            f"{time.perf_counter() - t0:.0f} s",
+            flush=True,
+        )
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=1, allow_nan=False) + "\n")

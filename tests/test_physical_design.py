@@ -271,3 +271,96 @@ def test_cli_stochastic_refuses_two_masses(capsys):
     code = cli.main(["stochastic", "stochastic", "--spectrum", "field", "--model", "physical-2dof"])
     assert code == 2
     assert "one mass" in capsys.readouterr().err
+
+
+#: optimize_design(method="seek", seed=1, max_nfev=40, max_total_nfev=60) of the listing
+#: problems, computed with main's code (efc0f70) before the hard bounds were added: the
+#: default (no bounds) must give them to the bit.
+LISTING_SEARCH_PINS: dict[str, tuple[float, dict[str, float]]] = {
+    "frequency": (
+        3.4677110887094913,
+        {
+            "T": 0.05052483042117761,
+            "Thyd": 0.9822123881993365,
+            "k": 0.7947158621961736,
+            "Fseal": 0.3227169069454374,
+            "V0": 1.6895020620840486,
+        },
+    ),
+    "time": (
+        215.13025122101385,
+        {
+            "T": 1.3000000000000003,
+            "Thyd": 0.7000000000000001,
+            "k": 0.8,
+            "Fseal": 1.0750000000000002,
+            "V0": 1.2000000000000002,
+        },
+    ),
+}
+
+
+@pytest.mark.parametrize("domain", ["frequency", "time"])
+def test_listing_searches_unchanged_by_the_bounds_option(domain):
+    from suspension_lib.design import optimize_design
+
+    objective, factors = LISTING_SEARCH_PINS[domain]
+    for extra in ({}, {"bounds": None}):
+        p = chapter6_problem(_sets()[domain].system, domain)
+        o = optimize_design(p, method="seek", seed=1, max_nfev=40, max_total_nfev=60, **extra)
+        assert o.objective_final == objective
+        assert o.factors == factors
+
+
+def _evaluated_points(problem):
+    return [np.frombuffer(key, dtype=float) for key in problem._cache]
+
+
+@pytest.mark.parametrize("method", ["seek", "hooke_jeeves"])
+def test_bounded_physical_search_never_leaves_the_box(method):
+    from suspension_lib.design.search import PLAUSIBLE_FACTOR_RANGE, active_bounds
+
+    low, high = PLAUSIBLE_FACTOR_RANGE
+    p = chapter6_problem(_sets()["time"].system, "time", model="physical")
+    box = {f: (0.25, 4.9) for f in p.variables}
+    rs = random_start_optima(
+        p,
+        box,
+        seeds=(0, 1),
+        method=method,
+        max_nfev=40,
+        max_total_nfev=60,
+        bounds=PLAUSIBLE_FACTOR_RANGE,
+    )
+    points = _evaluated_points(p)
+    assert len(points) > 40
+    assert all(np.all(x >= low) and np.all(x <= high) for x in points)
+    for o in rs.optima:
+        assert not factor_range_violations(o.factors)
+        hit = active_bounds(o.factors, p.variables)
+        assert all(o.factors[f] in (low, high) for f in hit)
+
+
+def test_bounded_search_presses_on_the_bound_and_stays_inside():
+    from suspension_lib.design import optimize_design
+
+    base = params.load("optf").system
+    seen = []
+
+    def wants_no_damper(system):  # smallest at T = 0, k = 10: both outside [0.2, 5]
+        t = (
+            system.quadratic_damping_compression_kg_per_m
+            / base.quadratic_damping_compression_kg_per_m
+        )
+        k = system.spring_rate_N_per_m / base.spring_rate_N_per_m
+        seen.append((t, k))
+        return {"objective": t**2 + (k - 10.0) ** 2}
+
+    p = DesignProblem(base, wants_no_damper, variables=("T", "k"))
+    free = optimize_design(p, max_nfev=300)
+    assert free.factors["T"] < 0.2 or free.factors["k"] > 5.0
+    seen.clear()
+    p = DesignProblem(base, wants_no_damper, variables=("T", "k"))
+    boxed = optimize_design(p, max_nfev=300, bounds=(0.2, 5.0))
+    assert boxed.factors["T"] == 0.2 and boxed.factors["k"] == 5.0
+    assert all(0.2 - 1e-12 <= t <= 5.0 + 1e-12 and 0.2 - 1e-12 <= k <= 5.0 + 1e-12 for t, k in seen)

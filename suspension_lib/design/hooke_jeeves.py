@@ -75,9 +75,7 @@ def _check_poll(poll: str) -> None:
         raise ValueError(f"poll: must be one of {', '.join(POLLS)} (got {poll!r})")
 
 
-def box_projection(
-    bounds: Bounds | None, n: int
-) -> Callable[[np.ndarray], np.ndarray] | None:
+def box_projection(bounds: Bounds | None, n: int) -> Callable[[np.ndarray], np.ndarray] | None:
     """The projection onto the box ``bounds = (lower, upper)`` of ``n`` variables, or
     ``None`` without bounds (module docstring, *Hard bounds*).
 

@@ -339,21 +339,28 @@ class RandomStarts:
         return float(100.0 * (u.max() - u.min()) / abs(u.min())) if u.min() != 0 else math.inf
 
     def distinct_minima(
-        self, objective_rtol: float = 0.02, factor_rtol: float = 0.05
+        self, objective_rtol: float = 0.02, factor_rtol: float | None = None
     ) -> list[dict[str, Any]]:
         """The seeds' optima grouped into distinct minima, lowest objective first.
 
         An optimum joins a group when its objective is within ``objective_rtol`` of the
-        group's first (lowest) one and every factor within ``factor_rtol`` of its factors.
-        Each group: ``objective`` and ``factors`` of its lowest member, ``seeds``.
+        group's first (lowest) one (the 2 % of issue 13) and, with ``factor_rtol``, every
+        factor within ``factor_rtol`` of its factors. Each group: ``objective`` and
+        ``factors`` of its lowest member, ``seeds``, and ``factor_range`` (min, max of each
+        factor over its members: a flat valley shows as a wide range at one objective).
 
         Examples
         --------
         >>> def opt(u, k):
         ...     return DesignOptimum("hooke_jeeves", {"k": k}, 2.0, u, 10, 0.0, {}, True)
-        >>> rs = RandomStarts([0, 1, 2], [{}, {}, {}], [opt(1.0, 0.5), opt(1.3, 2.0), opt(1.005, 0.51)])
+        >>> optima = [opt(1.0, 0.5), opt(1.3, 2.0), opt(1.005, 0.7)]
+        >>> rs = RandomStarts([0, 1, 2], [{}, {}, {}], optima)
         >>> [(m["objective"], m["seeds"]) for m in rs.distinct_minima()]
         [(1.0, [0, 2]), (1.3, [1])]
+        >>> rs.distinct_minima()[0]["factor_range"]
+        {'k': (0.5, 0.7)}
+        >>> len(rs.distinct_minima(factor_rtol=0.05))
+        3
         """
         order = sorted(range(len(self.optima)), key=lambda i: self.optima[i].objective_final)
         groups: list[dict[str, Any]] = []
@@ -361,15 +368,25 @@ class RandomStarts:
             o = self.optima[i]
             for g in groups:
                 same_u = math.isclose(o.objective_final, g["objective"], rel_tol=objective_rtol)
-                same_x = all(
-                    math.isclose(o.factors[f], v, rel_tol=factor_rtol) for f, v in g["factors"].items()
+                same_x = factor_rtol is None or all(
+                    math.isclose(o.factors[f], v, rel_tol=factor_rtol)
+                    for f, v in g["factors"].items()
                 )
                 if same_u and same_x:
                     g["seeds"].append(self.seeds[i])
+                    g["factor_range"] = {
+                        f: (min(lo, o.factors[f]), max(hi, o.factors[f]))
+                        for f, (lo, hi) in g["factor_range"].items()
+                    }
                     break
             else:
                 groups.append(
-                    {"objective": o.objective_final, "factors": dict(o.factors), "seeds": [self.seeds[i]]}
+                    {
+                        "objective": o.objective_final,
+                        "factors": dict(o.factors),
+                        "seeds": [self.seeds[i]],
+                        "factor_range": {f: (v, v) for f, v in o.factors.items()},
+                    }
                 )
         return groups
 
