@@ -91,6 +91,12 @@ def git(*args: str) -> str:
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--max-nfev", type=int, default=1500, help="evaluations per start, in all")
+    ap.add_argument(
+        "--final-step-fraction",
+        type=float,
+        default=0.01,
+        help="final step of the pattern search as a fraction of the range (OPTF's G = 0.01)",
+    )
     ap.add_argument("--de-maxiter", type=int, default=30)
     ap.add_argument("--de-popsize", type=int, default=8)
     ap.add_argument("--only", nargs="*", default=None, help="problems to run (default: all)")
@@ -113,6 +119,7 @@ def main(argv: list[str] | None = None) -> dict:
         "budget": {
             "method": "seek",
             "max_nfev_per_start": args.max_nfev,
+            "final_step_fraction": args.final_step_fraction,
             "de_maxiter": args.de_maxiter,
             "de_popsize": args.de_popsize,
         },
@@ -132,6 +139,7 @@ def main(argv: list[str] | None = None) -> dict:
             max_nfev=args.max_nfev,
             max_total_nfev=args.max_nfev,
             bounds=bounds,
+            final_step_fraction=args.final_step_fraction,
         )
         de = design.differential_evolution_check(
             problem,
@@ -164,6 +172,7 @@ def main(argv: list[str] | None = None) -> dict:
                     "objective": m["objective"],
                     "factors": {f: m["factors"][f] for f in variables},
                     "seeds": m["seeds"],
+                    "factor_range": {f: list(m["factor_range"][f]) for f in variables},
                 }
                 for m in starts.distinct_minima()
             ],
