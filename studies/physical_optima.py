@@ -7,7 +7,9 @@ of the search), for the chapter's three physical problems: U_f (eq. 6.1, optf), 
 optt with the text's mass) and the stochastic Table 7.4 problem (D = 1). Each seed draws its
 start uniformly in the chapter's start box and runs the thesis's search (Hooke-Jeeves with the
 random search around its optimum, ``method="seek"``) with ``--max-nfev`` evaluations in all;
-a differential-evolution run in the design box is the global cross-check.
+a differential-evolution run in the design box is the global cross-check. Around the end of
+each start, a local probe (seeded random designs within ±5 % of each factor) tells a local
+minimum (no feasible better point) from a stall of the pattern search.
 
 The result (``studies/results/physical_optima.json``, strict JSON) holds the budgets, the seeds,
 each seed's final objective, factors, feasibility and active bounds, the spread of the final
@@ -32,6 +34,9 @@ import subprocess
 import time
 from pathlib import Path
 
+import numpy as np
+
+import suspension_lib.design.hooke_jeeves as hooke_jeeves
 from suspension_lib import design, params
 from suspension_lib.design import chapter6_problem, search
 from suspension_lib.stochastic import problem as stochastic_problem
@@ -46,6 +51,9 @@ START_BOX = {
     "P0": (0.5, 2.0),
 }
 SEEDS = (0, 1, 2, 3, 4)
+#: The local probe around each end: random points, relative half-width of their box.
+PROBE_POINTS = 60
+PROBE_HALF_WIDTH = 0.05
 
 
 def problems() -> dict[str, design.DesignProblem]:
@@ -68,6 +76,44 @@ def finite(value: object) -> object:
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
+
+
+def local_probe(
+    problem: design.DesignProblem, opt: design.DesignOptimum, bounds, seed: int
+) -> dict:
+    """Is the end of a search a local minimum or a stall? ``PROBE_POINTS`` seeded random
+    designs within ±``PROBE_HALF_WIDTH`` (relative) of each factor of the end, in the design
+    box: how many are feasible and better than the end, and the best of those."""
+    names = list(problem.variables)
+    x = np.array([opt.factors[f] for f in names])
+    u_end = problem.objective(x)
+    better: list[float] = []
+
+    def feasible_objective(point: np.ndarray) -> float:
+        if not problem.feasible(point):
+            return np.inf
+        u = problem.objective(point)
+        if u < u_end and not np.array_equal(point, x):
+            better.append(u)
+        return u
+
+    probe = hooke_jeeves.random_search(
+        feasible_objective,
+        x,
+        PROBE_HALF_WIDTH * x,
+        n_shots=1,
+        n_tests=PROBE_POINTS,
+        seed=seed,
+        lower=bounds[0],
+        upper=bounds[1],
+    )
+    return {
+        "points": PROBE_POINTS,
+        "half_width_fraction": PROBE_HALF_WIDTH,
+        "better_points": len(better),
+        "best_objective": finite(float(probe.fun)),
+        "improvement_percent": finite(float(100.0 * (u_end - probe.fun) / abs(u_end))),
+    }
 
 
 def optimum_record(opt: design.DesignOptimum, variables: tuple[str, ...], bounds) -> dict:
@@ -161,7 +207,12 @@ def main(argv: list[str] | None = None) -> dict:
         out["problems"][dom] = {
             "variables": list(variables),
             "runs": [
-                {"seed": s, "start": st, **optimum_record(o, variables, bounds)}
+                {
+                    "seed": s,
+                    "start": st,
+                    **optimum_record(o, variables, bounds),
+                    "local_probe": local_probe(problem, o, bounds, seed=100 + s),
+                }
                 for s, st, o in zip(starts.seeds, starts.starts, starts.optima, strict=True)
             ],
             "spread_percent": finite(spread),
