@@ -98,6 +98,7 @@ def optimize_design(
     max_total_nfev: int | None = None,
     poll: str = "sequential",
     start: Mapping[str, float] | None = None,
+    bounds: tuple[float, float] | None = None,
 ) -> DesignOptimum:
     """Minimize the problem's objective from all factors 1.0 (the thesis's XSTRT).
 
@@ -128,6 +129,12 @@ def optimize_design(
     start : mapping, optional
         Factor → starting value for the varied factors (default: all 1.0, the thesis's);
         ``objective_initial`` is then the objective there (:func:`random_start_optima`).
+    bounds : (low, high), optional
+        Hard bounds of every varied factor, e.g. :data:`PLAUSIBLE_FACTOR_RANGE`: the pattern
+        search projects its trial points onto the box and the random search clips its
+        points to it (:mod:`suspension_lib.design.hooke_jeeves`, *Hard bounds*); a start
+        outside is clipped. ``None`` (default) is the thesis's unbounded search, unchanged.
+        :func:`active_bounds` names the factors that end on a bound.
 
     Returns
     -------
@@ -147,11 +154,20 @@ def optimize_design(
     ...                        poll="batched")
     >>> round(fast.factors["k"], 2)
     0.8
+    >>> boxed = optimize_design(DesignProblem(base, u, variables=("k",)), max_nfev=200,
+    ...                         bounds=(0.9, 5.0))
+    >>> round(boxed.factors["k"], 2), active_bounds(boxed.factors, ("k",), (0.9, 5.0))
+    (0.9, {'k': 'lower'})
     """
     if poll not in hooke_jeeves.POLLS:
         raise ParameterError(f"poll: must be one of {', '.join(hooke_jeeves.POLLS)} (got {poll!r})")
     n = len(problem.variables)
     x0 = np.ones(n) if start is None else np.array([float(start[v]) for v in problem.variables])
+    if bounds is not None:
+        low, high = (float(b) for b in bounds)
+        if not 0.0 <= low <= high:
+            raise ParameterError(f"bounds: need 0 <= low <= high (got {bounds})")
+        x0 = np.clip(x0, low, high)
     start_value = problem.objective(x0)
     t0 = time.perf_counter()
     calls0 = problem.evaluations
@@ -177,6 +193,7 @@ def optimize_design(
             max_total_nfev=max_total_nfev,
             poll=poll,
             prefetch=prefetch,
+            bounds=bounds,
         )
     elif method == "hooke_jeeves":
         res = hooke_jeeves.hooke_jeeves(
@@ -189,6 +206,7 @@ def optimize_design(
             penalty_weight=penalty_weight,
             poll=poll,
             prefetch=prefetch,
+            bounds=bounds,
         )
     else:
         raise ParameterError(f"method: must be seek or hooke_jeeves (got {method!r})")
@@ -320,6 +338,58 @@ class RandomStarts:
         u = self.objectives
         return float(100.0 * (u.max() - u.min()) / abs(u.min())) if u.min() != 0 else math.inf
 
+    def distinct_minima(
+        self, objective_rtol: float = 0.02, factor_rtol: float | None = None
+    ) -> list[dict[str, Any]]:
+        """The seeds' optima grouped into distinct minima, lowest objective first.
+
+        An optimum joins a group when its objective is within ``objective_rtol`` of the
+        group's first (lowest) one (the 2 % of issue 13) and, with ``factor_rtol``, every
+        factor within ``factor_rtol`` of its factors. Each group: ``objective`` and
+        ``factors`` of its lowest member, ``seeds``, and ``factor_range`` (min, max of each
+        factor over its members: a flat valley shows as a wide range at one objective).
+
+        Examples
+        --------
+        >>> def opt(u, k):
+        ...     return DesignOptimum("hooke_jeeves", {"k": k}, 2.0, u, 10, 0.0, {}, True)
+        >>> optima = [opt(1.0, 0.5), opt(1.3, 2.0), opt(1.005, 0.7)]
+        >>> rs = RandomStarts([0, 1, 2], [{}, {}, {}], optima)
+        >>> [(m["objective"], m["seeds"]) for m in rs.distinct_minima()]
+        [(1.0, [0, 2]), (1.3, [1])]
+        >>> rs.distinct_minima()[0]["factor_range"]
+        {'k': (0.5, 0.7)}
+        >>> len(rs.distinct_minima(factor_rtol=0.05))
+        3
+        """
+        order = sorted(range(len(self.optima)), key=lambda i: self.optima[i].objective_final)
+        groups: list[dict[str, Any]] = []
+        for i in order:
+            o = self.optima[i]
+            for g in groups:
+                same_u = math.isclose(o.objective_final, g["objective"], rel_tol=objective_rtol)
+                same_x = factor_rtol is None or all(
+                    math.isclose(o.factors[f], v, rel_tol=factor_rtol)
+                    for f, v in g["factors"].items()
+                )
+                if same_u and same_x:
+                    g["seeds"].append(self.seeds[i])
+                    g["factor_range"] = {
+                        f: (min(lo, o.factors[f]), max(hi, o.factors[f]))
+                        for f, (lo, hi) in g["factor_range"].items()
+                    }
+                    break
+            else:
+                groups.append(
+                    {
+                        "objective": o.objective_final,
+                        "factors": dict(o.factors),
+                        "seeds": [self.seeds[i]],
+                        "factor_range": {f: (v, v) for f, v in o.factors.items()},
+                    }
+                )
+        return groups
+
     def factor_range(self) -> dict[str, tuple[float, float]]:
         """The smallest and largest value of each factor over the seeds' optima."""
         names = self.optima[0].factors
@@ -401,6 +471,31 @@ def factor_range_violations(
     return out
 
 
+def active_bounds(
+    factors: Mapping[str, float],
+    variables: Sequence[str],
+    bounds: tuple[float, float] = PLAUSIBLE_FACTOR_RANGE,
+    rtol: float = 1e-9,
+) -> dict[str, str]:
+    """The varied factors of an optimum that sit on a bound of the box: name → ``"lower"``
+    or ``"upper"`` (a bounded search's active bounds, reported by name).
+
+    Examples
+    --------
+    >>> active_bounds({"k": 1.3, "T": 0.2, "V0": 5.0, "P0": 1.0}, ("k", "T", "V0"))
+    {'T': 'lower', 'V0': 'upper'}
+    """
+    low, high = bounds
+    out = {}
+    for name in variables:
+        value = float(factors[name])
+        if math.isclose(value, low, rel_tol=rtol, abs_tol=1e-12):
+            out[name] = "lower"
+        elif math.isclose(value, high, rel_tol=rtol, abs_tol=1e-12):
+            out[name] = "upper"
+    return out
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -455,6 +550,7 @@ __all__ = [
     "DesignOptimum",
     "RandomStarts",
     "PLAUSIBLE_FACTOR_RANGE",
+    "active_bounds",
     "crossing_velocity",
     "differential_evolution_check",
     "factor_range_violations",
