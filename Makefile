@@ -38,8 +38,8 @@ test: install
 	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST_FILES) --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg -p no:cacheprovider book/chapters
 
 lint: install
-	$(BIN)/ruff check suspension_lib tests benchmarks
-	$(BIN)/ruff format --check suspension_lib tests benchmarks
+	$(BIN)/ruff check suspension_lib tests benchmarks studies
+	$(BIN)/ruff format --check suspension_lib tests benchmarks studies
 
 clean:
 	rm -rf _build runs
