@@ -150,10 +150,20 @@ def _kernel_config() -> Any:
     run that the traffic is unencrypted. ``"auto"`` has jupyter_client provision Curve keys
     when the kernelspec declares support (ipykernel's does), so the warning only remains
     where encryption cannot be had.
+
+    The kernel's own log is kept to critical messages: when papermill tears a kernel down
+    after a failed cell, ipykernel may log "KeyboardInterrupt caught in kernel" on the
+    inherited stderr, which would break the one-line error of ``suspension run`` (a cell's
+    error is in the notebook's outputs, not in that log).
     """
     from traitlets.config import Config
 
-    return Config({"KernelManager": {"transport_encryption": "auto"}})
+    return Config(
+        {
+            "KernelManager": {"transport_encryption": "auto"},
+            "NotebookClient": {"extra_arguments": ["--IPKernelApp.log_level=CRITICAL"]},
+        }
+    )
 
 
 def execute_chapter(
