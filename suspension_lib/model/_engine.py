@@ -73,6 +73,7 @@ from suspension_lib.model.forces import (
     I_SEAL,
     I_ZC,
     I_ZMAX,
+    Q_CT,
     Q_G,
     Q_KS,
     Q_KT,
@@ -87,6 +88,7 @@ from suspension_lib.model.forces import (
     suspension_force,
     thesis_whole_run_stuck,
     tyre_force,
+    tyre_in_contact,
 )
 
 MODE_THESIS: int = 0
@@ -1120,13 +1122,20 @@ def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record,
 #
 # Gravity, the charged air spring, the travel stops and exact Coulomb stick-slip of the seal,
 # for one mass on the base or two masses (sprung m on the fork, unsprung m_u on the tyre).
-# State ``(z, ż, u, u̇, z̈, ü, stop, stuck, s)``: z the fork's compression, u the tyre's
-# deflection (0 for one mass, whose fork foot follows the base), ``stop`` the hydraulic stop,
-# ``stuck`` the seal holding (ż = 0), ``s`` the slip direction. Positive down, so gravity
+# State ``(z, ż, u, u̇, z̈, ü, stop, stuck, s, air)``: z the fork's compression, u the tyre's
+# compression from the unloaded tyre (0 for one mass, whose fork foot follows the base),
+# ``stop`` the hydraulic stop, ``stuck`` the seal holding (ż = 0), ``s`` the slip direction,
+# ``air`` the wheel off the ground (always false for one mass). Positive down, so gravity
 # is +g:
 #
-#     ẍ_s = g − F/m,   m_u ẍ_u = F + m_u g − (k_t u + c_t u̇)   (one mass: ẍ_u = ÿ),
-#     z̈ = ẍ_s − ẍ_u,   ü = ẍ_u − ÿ,   F = F_nf(z, ż) + F_coul1 s   (slipping).
+#     ẍ_s = g − F/m,   m_u ẍ_u = F + m_u g − F_t   (one mass: ẍ_u = ÿ),
+#     z̈ = ẍ_s − ẍ_u,   ü = ẍ_u − ÿ,   F = F_nf(z, ż) + F_coul1 s   (slipping),
+#
+# with the tyre force F_t = max(0, k_t u + c_t u̇) in contact and F_t = 0 off the ground
+# (the tyre is unilateral: it pushes, never pulls). Lift-off (k_t u + c_t u̇ through 0
+# downward) and touch-down (u through 0 upward, or k_t u + c_t u̇ through 0 upward while
+# u > 0) are events located on the step's Hermite interpolants of u and of k_t u + c_t u̇,
+# as the other events; the time off the ground is summed over the tracked steps.
 #
 # While stuck the two move together (z fixed, ż = 0) and the seal holds
 # ``F_s = m g − F_nf(z, 0) − m ẍ_u`` as long as |F_s| ≤ F_coul1 (breakaway located by
@@ -1157,45 +1166,57 @@ HERMITE_BOUND: float = 0.15
     POUT_PERIODS,
     POUT_CONVERGED,
     POUT_EVALS,
-) = range(8)
-N_POUT: int = 8
+    POUT_AIRBORNE,
+    POUT_MIN_TYRE,
+) = range(10)
+N_POUT: int = 10
+# Extra columns of the physical step output (after the STEP_* columns).
+PSTEP_AIRBORNE: int = N_STEP_OUT
+PSTEP_MIN_TYRE: int = N_STEP_OUT + 1
+N_PSTEP_OUT: int = N_STEP_OUT + 2
+# Extra rows of the physical step record (after the SREC_* rows): u, u̇ of the two masses.
+PSREC_U: int = 4
+PSREC_UD: int = 5
 
 
 @njit(inline=INLINE)
-def _phys_acc(p, q, s, stop, stuck, z, zd, u, ud, ydd):
-    """(z̈, ü) of the physical model in the current regime."""
+def _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, ydd):
+    """(z̈, ü) of the physical model in the current regime (``air``: no tyre force)."""
     m = p[I_MASS]
     g = q[Q_G]
     two = q[Q_TWO] > 0.5
     if stuck:
         if two:
             mu = q[Q_MU]
-            xdd_u = g - tyre_force(q, u, ud) / (m + mu)
+            ft = 0.0 if air else tyre_force(q, u, ud)
+            xdd_u = g - ft / (m + mu)
             return 0.0, xdd_u - ydd
         return 0.0, 0.0
     f = physical_non_friction_force(p, q, z, zd, stop) + p[I_SEAL] * s
     if two:
         mu = q[Q_MU]
-        xdd_u = (f + mu * g - tyre_force(q, u, ud)) / mu
+        ft = 0.0 if air else tyre_force(q, u, ud)
+        xdd_u = (f + mu * g - ft) / mu
     else:
         xdd_u = ydd
     return g - f / m - xdd_u, xdd_u - ydd
 
 
 @njit
-def _phys_hold(p, q, z, u, ud, stop, ydd):
+def _phys_hold(p, q, z, u, ud, stop, air, ydd):
     """Seal force that keeps the fork stuck (ż = 0), N: ``m g − F_nf(z, 0) − m ẍ_u``."""
     m = p[I_MASS]
     g = q[Q_G]
     if q[Q_TWO] > 0.5:
-        xdd_u = g - tyre_force(q, u, ud) / (m + q[Q_MU])
+        ft = 0.0 if air else tyre_force(q, u, ud)
+        xdd_u = g - ft / (m + q[Q_MU])
     else:
         xdd_u = ydd
     return m * g - physical_non_friction_force(p, q, z, 0.0, stop) - m * xdd_u
 
 
 @njit
-def _phys_rk4(p, q, s, stop, stuck, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
+def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     """One RK4 step of the physical model; the state and derivatives at its end.
 
     One mass: u = u̇ = ü = 0 throughout, so only z and ż are stepped (the same arithmetic
@@ -1222,7 +1243,7 @@ def _phys_rk4(p, q, s, stop, stuck, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
             else:
                 zz = z + h / 6.0 * sz
                 vv = zd + h / 6.0 * sv
-            acc, _b = _phys_acc(p, q, s, stop, False, zz, vv, 0.0, 0.0, bydd)
+            acc, _b = _phys_acc(p, q, s, stop, False, False, zz, vv, 0.0, 0.0, bydd)
             if st < 3:
                 w = 2.0 if st < 2 else 1.0
                 kz = vv
@@ -1234,22 +1255,22 @@ def _phys_rk4(p, q, s, stop, stuck, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     if stuck:
         k1z = 0.0
     a2, b2 = _phys_acc(
-        p, q, s, stop, stuck, z + hh * k1z, zd + hh * k1v, u + hh * k1u, ud + hh * k1w, ydd_m
+        p, q, s, stop, stuck, air, z + hh * k1z, zd + hh * k1v, u + hh * k1u, ud + hh * k1w, ydd_m
     )
     k2z, k2v, k2u, k2w = (0.0 if stuck else zd + hh * k1v), a2, ud + hh * k1w, b2
     a3, b3 = _phys_acc(
-        p, q, s, stop, stuck, z + hh * k2z, zd + hh * k2v, u + hh * k2u, ud + hh * k2w, ydd_m
+        p, q, s, stop, stuck, air, z + hh * k2z, zd + hh * k2v, u + hh * k2u, ud + hh * k2w, ydd_m
     )
     k3z, k3v, k3u, k3w = (0.0 if stuck else zd + hh * k2v), a3, ud + hh * k2w, b3
     a4, b4 = _phys_acc(
-        p, q, s, stop, stuck, z + h * k3z, zd + h * k3v, u + h * k3u, ud + h * k3w, ydd_e
+        p, q, s, stop, stuck, air, z + h * k3z, zd + h * k3v, u + h * k3u, ud + h * k3w, ydd_e
     )
     k4z, k4v, k4u, k4w = (0.0 if stuck else zd + h * k3v), a4, ud + h * k3w, b4
     z1 = z + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
     zd1 = 0.0 if stuck else zd + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
     u1 = u + h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
     ud1 = ud + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
-    az1, au1 = _phys_acc(p, q, s, stop, stuck, z1, zd1, u1, ud1, ydd_e)
+    az1, au1 = _phys_acc(p, q, s, stop, stuck, air, z1, zd1, u1, ud1, ydd_e)
     return z1, zd1, u1, ud1, az1, au1
 
 
@@ -1284,33 +1305,72 @@ def _phys_track(ext, z0, zd0, ud0, az0, au0, z1, zd1, ud1, az1, au1, yd0, ydd0, 
 @njit
 def _phys_holds_after(length, args):
     """Whether the seal still holds after a stuck RK4 step of ``length`` (for the bisection)."""
-    p, q, exc, t, z, u, ud, au, stop = args
+    p, q, exc, t, z, u, ud, au, stop, air = args
     ydd_m, _ = _base(exc[0], exc[1], exc[2], t + 0.5 * length)
     ydd_e, _ = _base(exc[0], exc[1], exc[2], t + length)
     _z1, _zd1, u1, ud1, _a1, _b1 = _phys_rk4(
-        p, q, 1.0, stop, True, z, 0.0, u, ud, 0.0, au, length, ydd_m, ydd_e
+        p, q, 1.0, stop, True, air, z, 0.0, u, ud, 0.0, au, length, ydd_m, ydd_e
     )
-    return abs(_phys_hold(p, q, z, u1, ud1, stop, ydd_e)) <= p[I_SEAL]
+    return abs(_phys_hold(p, q, z, u1, ud1, stop, air, ydd_e)) <= p[I_SEAL]
 
 
 _bisect_phys_breakaway = _bisection(_phys_holds_after)
 
+#: Returned by :func:`_tyre_event` when the tyre's contact does not change on the step.
+NO_EVENT: float = 2.0
+
+
+@njit(inline=INLINE)
+def _tyre_event(q, u0, ud0, au0, u1, ud1, au1, air, h):
+    """Fraction of the (sub-)step where the tyre's contact changes, or :data:`NO_EVENT`.
+
+    In contact (``air`` false) the wheel lifts off where ``k_t u + c_t u̇`` (or, failing
+    that, u) leaves the positive side; off the ground it touches down where u (or, if the
+    step starts with u > 0, ``k_t u + c_t u̇``) enters it. Located on the cubic Hermite
+    interpolants of the step (derivatives u̇, ü and ``k_t u̇ + c_t ü``).
+    """
+    kt = q[Q_KT]
+    ct = q[Q_CT]
+    f0 = kt * u0 + ct * ud0
+    f1 = kt * u1 + ct * ud1
+    contact_end = u1 > 0.0 and f1 > 0.0
+    if contact_end != air:
+        return NO_EVENT
+    if not air:
+        if f1 <= 0.0:
+            return _hermite_root(f0, kt * ud0 + ct * au0, f1, kt * ud1 + ct * au1, h, 1.0)
+        return _hermite_root(u0, ud0, u1, ud1, h, 1.0)
+    if u0 <= 0.0:
+        return _hermite_root(u0, ud0, u1, ud1, h, -1.0)
+    return _hermite_root(f0, kt * ud0 + ct * au0, f1, kt * ud1 + ct * au1, h, -1.0)
+
+
+@njit(inline=INLINE)
+def _tyre_track(q, ext, air, length, u1, ud1):
+    """Time off the ground (ext[4], s) and smallest k_t u + c_t u̇ at the ends of the pieces
+    in contact (ext[5], N) on a piece of ``length`` s that ends at (u1, u̇1)."""
+    if air:
+        ext[4] += length
+    else:
+        ext[5] = min(ext[5], q[Q_KT] * u1 + q[Q_CT] * ud1)
+
 
 @njit(inline=INLINE)
 def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
-    """Advance the physical state over [t0, t0 + h] with its events (slip/stick, Z_c).
+    """Advance the physical state over [t0, t0 + h] with its events (slip/stick, Z_c, tyre).
 
     Returns the state at the end, the force evaluations, whether any part slipped and
     whether z left [0, max_travel_m] (a stop was touched) on any segment.
     """
     amp, omega, vb = exc
-    z, zd, u, ud, az, au, stop, stuck, s = state
+    z, zd, u, ud, az, au, stop, stuck, s, air = state
     t = t0
     t_end = t0 + h
     evals = 0
     slipped = not stuck
     touched = False
     zc = p[I_ZC]
+    two = q[Q_TWO] > 0.5
     full = True
     for _ in range(MAX_EVENTS_PER_STEP + 1):
         hs = t_end - t
@@ -1322,13 +1382,57 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             bm, _yd = _base(amp, omega, vb, t + 0.5 * hs)
             be = ydd_e
         z1, zd1, u1, ud1, az1, au1 = _phys_rk4(
-            p, q, s, stop, stuck, z, zd, u, ud, az, au, hs, bm, be
+            p, q, s, stop, stuck, air, z, zd, u, ud, az, au, hs, bm, be
         )
         evals += 4
         if _phys_touches(p, z, zd, z1, zd1, hs):
             touched = True
+        ft = NO_EVENT
+        if two:
+            ft = _tyre_event(q, u, ud, au, u1, ud1, au1, air, hs)
         if stuck:
-            if abs(_phys_hold(p, q, z, u1, ud1, stop, be)) <= p[I_SEAL]:
+            hb = hs
+            if ft <= 1.0:
+                # The tyre's contact changes while stuck: go there if the seal still holds.
+                lt = ft * hs
+                bm2, _yd = _base(amp, omega, vb, t + 0.5 * lt)
+                be2, _yd = _base(amp, omega, vb, t + lt)
+                _z, _zd, u2, ud2, _a, au2 = _phys_rk4(
+                    p, q, s, stop, True, air, z, 0.0, u, ud, 0.0, au, lt, bm2, be2
+                )
+                evals += 4
+                if abs(_phys_hold(p, q, z, u2, ud2, stop, air, be2)) <= p[I_SEAL]:
+                    if track:
+                        ydd0, yd0 = _base(amp, omega, vb, t)
+                        yd1 = _base(amp, omega, vb, t + lt)[1]
+                        _phys_track(
+                            ext,
+                            z,
+                            0.0,
+                            ud,
+                            0.0,
+                            au,
+                            z,
+                            0.0,
+                            ud2,
+                            0.0,
+                            au2,
+                            yd0,
+                            ydd0,
+                            yd1,
+                            be2,
+                            lt,
+                        )
+                        _tyre_track(q, ext, air, lt, u2, ud2)
+                    u, ud = u2, ud2
+                    air = not air
+                    az, au = _phys_acc(p, q, s, stop, True, air, z, 0.0, u, ud, be2)
+                    evals += 1
+                    t = t + lt
+                    full = False
+                    continue
+                hb = lt
+            elif abs(_phys_hold(p, q, z, u1, ud1, stop, air, be)) <= p[I_SEAL]:
                 if track:
                     yd0 = _base(amp, omega, vb, t)[1]
                     ydd0 = _base(amp, omega, vb, t)[0]
@@ -1336,12 +1440,14 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
                     _phys_track(
                         ext, z, 0.0, ud, 0.0, au, z, 0.0, ud1, 0.0, au1, yd0, ydd0, yd1, be, hs
                     )
-                return (z, 0.0, u1, ud1, 0.0, au1, stop, True, s), evals, slipped, touched
-            length = _bisect_phys_breakaway(0.0, hs, (p, q, exc, t, z, u, ud, au, stop))
+                    if two:
+                        _tyre_track(q, ext, air, hs, u1, ud1)
+                return (z, 0.0, u1, ud1, 0.0, au1, stop, True, s, air), evals, slipped, touched
+            length = _bisect_phys_breakaway(0.0, hb, (p, q, exc, t, z, u, ud, au, stop, air))
             bm2, _yd = _base(amp, omega, vb, t + 0.5 * length)
             be2, _yd = _base(amp, omega, vb, t + length)
             _z, _zd, u1, ud1, _a, au1 = _phys_rk4(
-                p, q, s, stop, True, z, 0.0, u, ud, 0.0, au, length, bm2, be2
+                p, q, s, stop, True, air, z, 0.0, u, ud, 0.0, au, length, bm2, be2
             )
             evals += 4
             if track:
@@ -1350,12 +1456,14 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
                 _phys_track(
                     ext, z, 0.0, ud, 0.0, au, z, 0.0, ud1, 0.0, au1, yd0, ydd0, yd1, be2, length
                 )
-            fs = _phys_hold(p, q, z, u1, ud1, stop, be2)
+                if two:
+                    _tyre_track(q, ext, air, length, u1, ud1)
+            fs = _phys_hold(p, q, z, u1, ud1, stop, air, be2)
             s = 1.0 if fs > 0.0 else -1.0
             stuck = False
             slipped = True
             u, ud, zd = u1, ud1, 0.0
-            az, au = _phys_acc(p, q, s, stop, False, z, 0.0, u, ud, be2)
+            az, au = _phys_acc(p, q, s, stop, False, air, z, 0.0, u, ud, be2)
             evals += 1
             t = t + length
             full = False
@@ -1371,17 +1479,22 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             if fz < frac:
                 kind = 2
                 frac = fz
+        if ft <= 1.0 and (kind == 0 or ft < frac):
+            kind = 3
+            frac = ft
         if kind == 0:
             if track:
                 ydd0, yd0 = _base(amp, omega, vb, t)
                 yd1 = _base(amp, omega, vb, t_end)[1]
                 _phys_track(ext, z, zd, ud, az, au, z1, zd1, ud1, az1, au1, yd0, ydd0, yd1, be, hs)
-            return (z1, zd1, u1, ud1, az1, au1, stop, stuck, s), evals, slipped, touched
+                if two:
+                    _tyre_track(q, ext, air, hs, u1, ud1)
+            return (z1, zd1, u1, ud1, az1, au1, stop, stuck, s, air), evals, slipped, touched
         te = t + frac * hs
         bm2, _yd = _base(amp, omega, vb, t + 0.5 * frac * hs)
         be2, _yd = _base(amp, omega, vb, te)
         z1, zd1, u1, ud1, az1, au1 = _phys_rk4(
-            p, q, s, stop, stuck, z, zd, u, ud, az, au, frac * hs, bm2, be2
+            p, q, s, stop, stuck, air, z, zd, u, ud, az, au, frac * hs, bm2, be2
         )
         evals += 4
         if track:
@@ -1390,27 +1503,35 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             _phys_track(
                 ext, z, zd, ud, az, au, z1, zd1, ud1, az1, au1, yd0, ydd0, yd1, be2, frac * hs
             )
+            if two:
+                _tyre_track(q, ext, air, frac * hs, u1, ud1)
         z, zd, u, ud = z1, zd1, u1, ud1
         if kind == 1:
             zd = 0.0
-            fs = _phys_hold(p, q, z, u, ud, stop, be2)
+            fs = _phys_hold(p, q, z, u, ud, stop, air, be2)
             if abs(fs) <= p[I_SEAL]:
                 stuck = True
             else:
                 s = 1.0 if fs > 0.0 else -1.0
-        else:
+        elif kind == 2:
             stop = not stop
             z = zc if stop else zc * (1.0 - STOP_EXIT_OFFSET)
-        az, au = _phys_acc(p, q, s, stop, stuck, z, zd, u, ud, be2)
+        else:
+            air = not air
+        az, au = _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, be2)
         evals += 1
         t = te
         full = False
     hs = t_end - t
     if hs > 0.0:
         bm, _yd = _base(amp, omega, vb, t + 0.5 * hs)
-        z, zd, u, ud, az, au = _phys_rk4(p, q, s, stop, stuck, z, zd, u, ud, az, au, hs, bm, ydd_e)
+        z, zd, u, ud, az, au = _phys_rk4(
+            p, q, s, stop, stuck, air, z, zd, u, ud, az, au, hs, bm, ydd_e
+        )
         evals += 4
-    return (z, zd, u, ud, az, au, stop, stuck, s), evals, slipped, touched
+        if track and two:
+            _tyre_track(q, ext, air, hs, u, ud)
+    return (z, zd, u, ud, az, au, stop, stuck, s, air), evals, slipped, touched
 
 
 @njit
@@ -1432,13 +1553,13 @@ def _contact_step(p, q):
 @njit(inline=INLINE)
 def _phys_advance(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc):
     """One step of the physical model, taken again in sub-steps ≤ hc if it touches a stop."""
-    start_ext = (ext[0], ext[1], ext[2], ext[3])
+    start_ext = (ext[0], ext[1], ext[2], ext[3], ext[4], ext[5])
     end, evals, slipped, touched = _phys_segment_inline(
         p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track
     )
     if not touched or h <= hc:
         return end, evals, slipped
-    ext[0], ext[1], ext[2], ext[3] = start_ext
+    ext[0], ext[1], ext[2], ext[3], ext[4], ext[5] = start_ext
     n = int(math.ceil(h / hc))
     hs = h / n
     st = state
@@ -1456,18 +1577,23 @@ def _phys_advance(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc):
 
 @njit
 def _phys_initial(p, q, exc, z, zd, u, ud, ydd):
-    """The state at t = 0: stuck if ż = 0 and the seal holds, else slipping along ż."""
+    """The state at t = 0: stuck if ż = 0 and the seal holds, else slipping along ż.
+
+    With two masses the wheel is off the ground unless the tyre is in contact
+    (:func:`~suspension_lib.model.forces.tyre_in_contact`).
+    """
     stop = stop_engaged(p, z)
+    air = q[Q_TWO] > 0.5 and not tyre_in_contact(q, u, ud)
     if zd == 0.0:
-        fs = _phys_hold(p, q, z, u, ud, stop, ydd)
+        fs = _phys_hold(p, q, z, u, ud, stop, air, ydd)
         if abs(fs) <= p[I_SEAL]:
-            az, au = _phys_acc(p, q, 1.0, stop, True, z, 0.0, u, ud, ydd)
-            return (z, 0.0, u, ud, az, au, stop, True, 1.0)
+            az, au = _phys_acc(p, q, 1.0, stop, True, air, z, 0.0, u, ud, ydd)
+            return (z, 0.0, u, ud, az, au, stop, True, 1.0, air)
         s = 1.0 if fs > 0.0 else -1.0
     else:
         s = 1.0 if zd > 0.0 else -1.0
-    az, au = _phys_acc(p, q, s, stop, False, z, zd, u, ud, ydd)
-    return (z, zd, u, ud, az, au, stop, False, s)
+    az, au = _phys_acc(p, q, s, stop, False, air, z, zd, u, ud, ydd)
+    return (z, zd, u, ud, az, au, stop, False, s, air)
 
 
 @njit_cached()
@@ -1478,8 +1604,12 @@ def physical_harmonic_case(
 
     Starts at the static equilibrium (z = z_s, u = u_s) with the masses at rest while the
     road starts moving; steady state as :func:`harmonic_case` (on z, ż and, with two masses,
-    u, u̇). Returns (TR, relative amplitude, z_min, z_max, stuck, periods, converged,
-    evaluations); TR = max|ẋ_s|/(Yω) over the last period, z absolute from full extension.
+    u, u̇, and the wheel's contact). Returns (TR, relative amplitude, z_min, z_max, stuck,
+    periods, converged, evaluations, airborne fraction, smallest tyre force); TR =
+    max|ẋ_s|/(Yω) over the last period, z absolute from full extension, the airborne
+    fraction the part of the last period the wheel was off the ground and the smallest tyre
+    force ``k_t u + c_t u̇`` at the ends of the last period's pieces in contact, N (0 and NaN
+    for one mass).
     """
     omega = 2.0 * math.pi * freq
     period = 1.0 / freq
@@ -1501,7 +1631,7 @@ def physical_harmonic_case(
     else:
         state = _phys_initial(p, q, exc, z_s, -yd0, 0.0, 0.0, tab[0])
     evals = 1
-    ext = np.empty(4)
+    ext = np.empty(6)
     count = 0
     converged = False
     done = 0
@@ -1513,6 +1643,8 @@ def physical_harmonic_case(
         ext[1] = -np.inf
         ext[2] = np.inf
         ext[3] = -np.inf
+        ext[4] = 0.0
+        ext[5] = np.inf
         slipped_any = False
         t0 = k * period
         track = (count + 1 >= consecutive and k + 1 >= min_periods) or k == max_periods - 1
@@ -1527,7 +1659,7 @@ def physical_harmonic_case(
         err = max(abs(state[0] - s0[0]) / amp, abs(state[1] - s0[1]) / vscale)
         if two:
             err = max(err, abs(state[2] - s0[2]) / amp, abs(state[3] - s0[3]) / vscale)
-        if state[7] != s0[7]:
+        if state[7] != s0[7] or state[9] != s0[9]:
             err = np.inf
         if err <= tolerance:
             count += 1
@@ -1539,7 +1671,9 @@ def physical_harmonic_case(
     tr = max(abs(ext[0]), abs(ext[1])) / vscale
     rel = 0.5 * (ext[3] - ext[2])
     stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
-    return tr, rel, ext[2], ext[3], stuck_out, done, converged, evals
+    airborne = ext[4] / period
+    min_tyre = ext[5] if two else np.nan
+    return tr, rel, ext[2], ext[3], stuck_out, done, converged, evals, airborne, min_tyre
 
 
 @njit_cached(parallel=True)
@@ -1554,7 +1688,7 @@ def physical_harmonic_grid(
     n = amps.shape[0]
     out = np.empty((n, N_POUT))
     for c in prange(n):
-        tr, rel, zmin, zmax, stuck, periods, conv, evals = physical_harmonic_case(
+        tr, rel, zmin, zmax, stuck, periods, conv, evals, air, ftmin = physical_harmonic_case(
             params[c],
             q,
             z_s[c],
@@ -1575,6 +1709,8 @@ def physical_harmonic_grid(
         out[c, POUT_PERIODS] = periods
         out[c, POUT_CONVERGED] = 1.0 if conv else 0.0
         out[c, POUT_EVALS] = evals
+        out[c, POUT_AIRBORNE] = air
+        out[c, POUT_MIN_TYRE] = ftmin
     return out
 
 
@@ -1590,6 +1726,19 @@ def _phys_zd_above(length, args):
 _bisect_phys_stroke = _bisection(_phys_zd_above)
 
 
+@njit
+def _phys_record(rec, ns, t, state, zd, m, g):
+    """Sample ``ns`` of a physical step record: t, z, ż, F = m (g − ẍ_s), and, if ``rec``
+    has the rows, the tyre's compression u and its rate u̇ (PSREC_U, PSREC_UD)."""
+    rec[SREC_T, ns] = t
+    rec[SREC_Z, ns] = state[0]
+    rec[SREC_ZD, ns] = zd
+    rec[SREC_FORCE, ns] = m * (g - state[4] - state[5])
+    if rec.shape[0] > PSREC_UD:
+        rec[PSREC_U, ns] = state[2]
+        rec[PSREC_UD, ns] = state[3]
+
+
 @njit_cached()
 def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, record, rec):
     """Free response of the physical model from ``(z0, ż0, u0, u̇0)``, the road at rest.
@@ -1599,20 +1748,27 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
     (springs, damping, friction, stops); its peak over the stroke's samples (step ends and
     the stroke end) is returned with the largest z of the stroke (absolute travel, the
     Hermite maximum over every step), the stroke-end time and whether it ended. ``rec``
-    (4, m): t, z, ż, F. Returns (peak force, max z, t_end, ended, evaluations, samples).
+    (4, m) or (6, m): t, z, ż, F and, with 6 rows, u, u̇. Returns (peak force, max z,
+    t_end, ended, evaluations, samples, airborne time, smallest tyre force): with two
+    masses the time the wheel was off the ground over the run (to the stroke end when the
+    run stops there), s, and the smallest ``k_t u + c_t u̇`` at the ends of its pieces in
+    contact, N (0 and NaN for one mass).
     """
     m = p[I_MASS]
     g = q[Q_G]
+    two = q[Q_TWO] > 0.5
     hc = _contact_step(p, q)
     exc = (0.0, 0.0, 0.0)
     state = _phys_initial(p, q, exc, z0, zd0, u0, ud0, 0.0)
     evals = 1
     counter = np.zeros(1, dtype=np.int64)
-    ext = np.empty(4)
+    ext = np.empty(6)
     ext[0] = np.inf
     ext[1] = -np.inf
     ext[2] = np.inf
     ext[3] = -np.inf
+    ext[4] = 0.0
+    ext[5] = np.inf
     nmax = int(math.ceil(t_max / h - STEP_COUNT_SLACK))
     peak = abs(m * (g - state[4] - state[5]))
     in_stroke = zd0 > 0.0
@@ -1623,14 +1779,14 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
     for i in range(nmax):
         t = i * h
         if record:
-            rec[SREC_T, ns] = t
-            rec[SREC_Z, ns] = state[0]
-            rec[SREC_ZD, ns] = state[1]
-            rec[SREC_FORCE, ns] = m * (g - state[4] - state[5])
+            _phys_record(rec, ns, t, state, state[1], m, g)
         ns += 1
         start = state
         stroke = in_stroke and not ended
-        state, ev, _sl = _phys_advance(p, q, exc, t, h, start, 0.0, 0.0, ext, stroke, hc)
+        air_before, tyre_before = ext[4], ext[5]
+        # Two masses: tracked throughout for the time off the ground (the extrema of z are
+        # only read up to the stroke's end, so tracking them on does not change them).
+        state, ev, _sl = _phys_advance(p, q, exc, t, h, start, 0.0, 0.0, ext, stroke or two, hc)
         evals += ev
         if not stroke:
             continue
@@ -1640,37 +1796,43 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
         length = _bisect_phys_stroke(0.0, h, (p, q, exc, t, start, ext, hc, counter))
         end, ev, _sl = _phys_advance(p, q, exc, t, length, start, 0.0, 0.0, ext, False, hc)
         evals += ev
+        if two and stop_at_stroke_end:
+            # The run ends at the stroke's end: the wheel's time off the ground to there.
+            part = np.empty(6)
+            part[4] = 0.0
+            part[5] = np.inf
+            _e, ev, _sl = _phys_advance(p, q, exc, t, length, start, 0.0, 0.0, part, True, hc)
+            evals += ev
+            ext[4] = air_before + part[4]
+            ext[5] = min(tyre_before, part[5])
         peak = max(peak, abs(m * (g - end[4] - end[5])))
         t_end = t + length
         ended = True
         zmax = max(ext[3], end[0])
         if stop_at_stroke_end:
             if record:
-                rec[SREC_T, ns] = t_end
-                rec[SREC_Z, ns] = end[0]
-                rec[SREC_ZD, ns] = 0.0
-                rec[SREC_FORCE, ns] = m * (g - end[4] - end[5])
+                _phys_record(rec, ns, t_end, end, 0.0, m, g)
             ns += 1
             break
     if not (ended and stop_at_stroke_end):
         if record:
-            rec[SREC_T, ns] = nmax * h
-            rec[SREC_Z, ns] = state[0]
-            rec[SREC_ZD, ns] = state[1]
-            rec[SREC_FORCE, ns] = m * (g - state[4] - state[5])
+            _phys_record(rec, ns, nmax * h, state, state[1], m, g)
         ns += 1
     if in_stroke and not ended:
         zmax = ext[3]
-    return peak, zmax, t_end, ended, evals + counter[0], ns
+    min_tyre = ext[5] if two else np.nan
+    return peak, zmax, t_end, ended, evals + counter[0], ns, ext[4], min_tyre
 
 
 @njit_cached(parallel=True)
 def physical_step_grid(params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end, record, recs):
-    """Many physical step responses in parallel; columns as :func:`step_grid` (STEP_*)."""
+    """Many physical step responses in parallel; columns as :func:`step_grid` (STEP_*), then
+    the time off the ground (PSTEP_AIRBORNE, s) and the smallest tyre force in contact
+    (PSTEP_MIN_TYRE, N)."""
     n = z0s.shape[0]
-    out = np.empty((n, N_STEP_OUT))
+    out = np.empty((n, N_PSTEP_OUT))
     for c in prange(n):
-        pk, zm, te, ended, evals, ns = physical_step_case(
+        pk, zm, te, ended, evals, ns, air, ftmin = physical_step_case(
             params[c],
             q,
             z0s[c],
@@ -1691,4 +1853,6 @@ def physical_step_grid(params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke
         out[c, STEP_SAMPLES] = ns
         out[c, STEP_STATUS] = STATUS_OK  # the travel stops end the stroke before V0/A
         out[c, STEP_EVENT_T] = np.nan
+        out[c, PSTEP_AIRBORNE] = air
+        out[c, PSTEP_MIN_TYRE] = ftmin
     return out

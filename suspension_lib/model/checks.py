@@ -1,5 +1,5 @@
 """What a result must say about itself: travel past the limit, an exhausted air column, a
-steady state not reached.
+steady state not reached, a wheel that leaves the ground.
 
 The listing model has no travel stops, so a run can report a stroke no fork can make; where
 the air column would be used up (``z`` reaching ``V0/A``, to
@@ -133,3 +133,50 @@ def convergence_warnings(
             "state (no transmissibility: null)"
         )
     return tuple(out)
+
+
+def lift_off_warnings(
+    airborne: Sequence[float] | np.ndarray, unit: str = "fraction"
+) -> tuple[str, ...]:
+    """A warning when the wheel leaves the ground (two-mass physical model).
+
+    The tyre is a unilateral contact (:func:`~suspension_lib.model.forces.tyre_force`): where
+    the road pulls away faster than the wheel follows, the wheel flies and the fork's
+    response is no longer that of a wheel on the road.
+
+    Parameters
+    ----------
+    airborne : sequence of float
+        Per case, the part of the last period off the ground (``unit="fraction"``, steady
+        states) or the time off the ground, s (``unit="s"``, steps).
+    unit : {"fraction", "s"}
+        How ``airborne`` is given.
+
+    Examples
+    --------
+    >>> lift_off_warnings([0.0, 0.0])
+    ()
+    >>> print(lift_off_warnings([0.0, 0.43])[0])  # doctest: +ELLIPSIS
+    lift-off: the wheel leaves the ground in 1 of 2 cases (off the ground for up to 43.0 % ...
+    >>> print(lift_off_warnings([0.012], unit="s")[0])  # doctest: +ELLIPSIS
+    lift-off: the wheel leaves the ground (off the ground for 12.0 ms); ...
+    """
+    if unit not in ("fraction", "s"):
+        raise ValueError(f"unit: 'fraction' or 's' (got {unit!r})")
+    a = np.asarray(airborne, dtype=float).ravel()
+    flying = a > 0.0
+    n = int(flying.sum())
+    if not n:
+        return ()
+    worst = float(np.nanmax(a))
+    how = (
+        f"{100.0 * worst:.1f} % of the last period"
+        if unit == "fraction"
+        else (f"{1e3 * worst:.1f} ms")
+    )
+    which = f" in {n} of {a.size} cases" if a.size > 1 else ""
+    upto = "up to " if a.size > 1 else ""
+    return (
+        f"lift-off: the wheel leaves the ground{which} (off the ground for {upto}{how}); "
+        "the tyre only pushes, so the response is that of a flying wheel for that time",
+    )

@@ -879,10 +879,16 @@ def physical_non_friction_force(
 
 @kernel
 def tyre_force(q: np.ndarray, u: float, ud: float) -> float:
-    """Tyre force on the unsprung mass, N (> 0 pushes it up): ``k_t u + c_t u̇``.
+    """Tyre force on the unsprung mass in contact, N (> 0 pushes it up): ``max(0, k_t u + c_t u̇)``.
 
-    ``u`` is the tyre deflection (wheel position minus road, > 0 compresses the tyre). The
-    tyre is bilateral (it never leaves the road).
+    ``u`` is the tyre's compression, m: the wheel's position minus the road's (> 0 down),
+    measured from the unloaded tyre, so that under the static load (sprung and unsprung
+    weight) it is ``u_s = (m + m_u) g / k_t``
+    (:func:`~suspension_lib.model.physical.static_tyre_deflection_m`); ``u̇`` its rate, m/s.
+    The tyre is a unilateral contact: it pushes the wheel but never pulls it, so the force
+    is clamped at 0. The wheel is in contact while ``u > 0`` and ``k_t u + c_t u̇ > 0``
+    (:func:`tyre_in_contact`); the engine locates the lift-off and the touch-down as events
+    and applies no tyre force while the wheel is off the ground.
 
     Examples
     --------
@@ -890,5 +896,25 @@ def tyre_force(q: np.ndarray, u: float, ud: float) -> float:
     >>> q = physical.physical_vector(physical.load_physical())
     >>> float(forces.tyre_force(q, 0.001, 0.0))
     40.0
+    >>> float(forces.tyre_force(q, 0.001, -1.0))  # unloading faster than the tyre recovers
+    0.0
     """
-    return q[Q_KT] * u + q[Q_CT] * ud
+    return max(q[Q_KT] * u + q[Q_CT] * ud, 0.0)
+
+
+@kernel
+def tyre_in_contact(q: np.ndarray, u: float, ud: float) -> bool:
+    """Whether the tyre touches the road and pushes: ``u > 0`` and ``k_t u + c_t u̇ > 0``.
+
+    ``u`` the tyre's compression from the unloaded tyre, m, ``u̇`` its rate, m/s (see
+    :func:`tyre_force`). A wheel above the road (``u ≤ 0``) or one that unloads faster than
+    the tyre can recover (``k_t u + c_t u̇ ≤ 0``) is off the ground.
+
+    Examples
+    --------
+    >>> from suspension_lib.model import forces, physical
+    >>> q = physical.physical_vector(physical.load_physical())
+    >>> bool(forces.tyre_in_contact(q, 0.001, 0.0)), bool(forces.tyre_in_contact(q, -0.001, 1.0))
+    (True, False)
+    """
+    return u > 0.0 and q[Q_KT] * u + q[Q_CT] * ud > 0.0

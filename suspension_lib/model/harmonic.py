@@ -40,7 +40,11 @@ import numba
 import numpy as np
 
 from suspension_lib.model import _engine as engine
-from suspension_lib.model.checks import convergence_warnings, travel_warnings
+from suspension_lib.model.checks import (
+    convergence_warnings,
+    lift_off_warnings,
+    travel_warnings,
+)
 from suspension_lib.model.forces import N_KEYS, check_stick
 from suspension_lib.model.forces import break_frequency_hz as break_frequency_hz  # re-export
 from suspension_lib.model.physical import (
@@ -157,6 +161,15 @@ class SteadyStateResult:
     max_travel_reached_m: float | None = None
     """Physical models: the largest z over the last period, from full extension, m
     (``max_travel_m`` plus at most the stop's penetration)."""
+    airborne_fraction: float | None = None
+    """Two-mass physical model: the part of the last period the wheel was off the ground
+    (the tyre pushes, never pulls; 0 when it stays in contact; None for the other models)."""
+    lift_off: bool | None = None
+    """Two-mass physical model: whether the wheel left the ground in the last period."""
+    min_tyre_force_N: float | None = None
+    """Two-mass physical model: the smallest ``k_t u + c_t u̇`` at the ends of the last
+    period's pieces in contact, N (≈ 0 at a lift-off: the events are located; the force
+    applied is never negative)."""
     status: str = "ok"
     event_time_s: float | None = None
 
@@ -249,6 +262,15 @@ class SurfaceResult:
     """Physical models: the largest z of each case over its last period, m."""
     evaluations: np.ndarray | None = None
     """Physical models: force evaluations per case."""
+    airborne_fraction: np.ndarray | None = None
+    """Two-mass physical model: the part of each case's last period the wheel was off the
+    ground (None for the other models)."""
+    lift_off: np.ndarray | None = None
+    """Two-mass physical model: whether the wheel left the ground in each case's last
+    period."""
+    min_tyre_force_N: np.ndarray | None = None
+    """Two-mass physical model: the smallest ``k_t u + c_t u̇`` at the ends of each case's
+    pieces in contact over its last period, N."""
     status: np.ndarray | None = None
     """Listing model: the status of each case, ``"ok"`` or ``"air_exhausted"`` (stopped where
     z reached V0/A; its TR is NaN)."""
@@ -499,6 +521,15 @@ def steady_state(
             sag_percent=res.sag_percent,
             min_travel_m=float(res.min_travel_m[0, 0]),
             max_travel_reached_m=float(res.max_travel_reached_m[0, 0]),
+            **(
+                {}
+                if res.airborne_fraction is None
+                else {
+                    "airborne_fraction": float(res.airborne_fraction[0, 0]),
+                    "lift_off": bool(res.lift_off[0, 0]),
+                    "min_tyre_force_N": float(res.min_tyre_force_N[0, 0]),
+                }
+            ),
         )
     num = _numerics(numerics)
     mode = check_stick(stick)
@@ -710,9 +741,13 @@ def _physical_surface(
     zmin = out[:, engine.POUT_ZMIN].reshape(shape)
     zmax = out[:, engine.POUT_ZMAX].reshape(shape)
     converged = out[:, engine.POUT_CONVERGED].reshape(shape) > 0.5
+    two = check_model(model) == "physical-2dof"
+    airborne = out[:, engine.POUT_AIRBORNE].reshape(shape)
     notes = stop_warnings(params, zmin, zmax) + convergence_warnings(
         converged, num["max_periods"], num["tolerance"]
     )
+    if two:
+        notes = notes + lift_off_warnings(airborne)
     return SurfaceResult(
         amplitudes_m=amps,
         frequencies_hz=freqs,
@@ -731,4 +766,7 @@ def _physical_surface(
         min_travel_m=zmin,
         max_travel_reached_m=zmax,
         evaluations=out[:, engine.POUT_EVALS].reshape(shape),
+        airborne_fraction=airborne if two else None,
+        lift_off=airborne > 0.0 if two else None,
+        min_tyre_force_N=out[:, engine.POUT_MIN_TYRE].reshape(shape) if two else None,
     )

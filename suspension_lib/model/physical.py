@@ -15,7 +15,10 @@ adds, beside it (the listing is unchanged):
   friction is not part of a motorcycle and must be 0);
 * the hydraulic stop and the damping as in the listing;
 * with ``model="physical-2dof"``, an unsprung mass ``m_u`` on a tyre (``k_t``, ``c_t``) on the
-  road, the fork between the two masses (``data/physical/front_wheel_1980s.yaml``).
+  road, the fork between the two masses (``data/physical/front_wheel_1980s.yaml``); the tyre
+  is a unilateral contact (:func:`~suspension_lib.model.forces.tyre_force`,
+  ``max(0, k_t u + c_t u̇)``), so the wheel can leave the ground: the results report the
+  time off the ground (``airborne_fraction``, ``airborne_time_s``, ``lift_off``) and warn.
 
 The static equilibrium (sag) z_s solves ``m g = k z + A (MRT/(V0 − A z) − p_at)``
 (:func:`static_sag_m`); when the preload alone exceeds ``m g`` the leg is topped out

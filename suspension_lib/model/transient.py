@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from suspension_lib.model import _engine as engine
-from suspension_lib.model.checks import travel_warnings
+from suspension_lib.model.checks import lift_off_warnings, travel_warnings
 from suspension_lib.model.forces import check_stick
 from suspension_lib.model.physical import (
     PhysicalParams,
@@ -128,6 +128,14 @@ class StepResult:
     sag_m`` the stroke about the equilibrium."""
     sag_percent: float | None = None
     """Physical models: the sag as a percentage of the travel limit."""
+    airborne_time_s: float | None = None
+    """Two-mass physical model: the time the wheel was off the ground over the run (to the
+    stroke's end when the run stops there), s (None for the other models)."""
+    tyre_compression_m: np.ndarray | None = None
+    """Two-mass physical model: the tyre's compression u at the samples, m (from the
+    unloaded tyre; ≤ 0 off the ground)."""
+    lift_off: bool | None = None
+    """Two-mass physical model: whether the wheel left the ground."""
     status: str = "ok"
     event_time_s: float | None = None
 
@@ -213,6 +221,10 @@ class VelocityStepsResult:
     """Physical models: the static equilibrium z_s the steps start from, m."""
     sag_percent: float | None = None
     """Physical models: the sag as a percentage of the travel limit."""
+    airborne_time_s: np.ndarray | None = None
+    """Two-mass physical model: per velocity, the time the wheel was off the ground, s."""
+    lift_off: np.ndarray | None = None
+    """Two-mass physical model: per velocity, whether the wheel left the ground."""
     status: np.ndarray | None = None
 
     def stop_velocity_m_per_s(self, stop_travel_m: float) -> float:
@@ -786,7 +798,7 @@ def _physical_steps(
     p = params.as_array()
     table = np.ascontiguousarray(np.broadcast_to(p, (n, p.size)))
     m = int(math.ceil(t_max / h)) + 2 if record else 1
-    recs = np.zeros((n, 4, m))
+    recs = np.zeros((n, engine.PSREC_UD + 1, m))
     empty = np.zeros(0)
     engine.physical_step_grid(
         np.zeros((0, p.size)), q, empty, empty, empty, empty, h, t_max, True, record, recs[:0]
@@ -813,9 +825,12 @@ def _physical_steps(
     it, _ = _indices(params.mass_kg, v, peak - weight, travel - sag, params.max_travel_m)
     _, it_lim = _indices(params.mass_kg, v, peak - weight, travel - sag, params.max_travel_m - sag)
     sag_pct = 100.0 * sag / params.max_travel_m
+    airborne = out[:, engine.PSTEP_AIRBORNE].copy()
     notes = stop_warnings(params, np.full(n, sag), travel) + step_warnings(
         params, np.minimum(travel, params.max_travel_m), ended
     )
+    if two:
+        notes = notes + lift_off_warnings(airborne, unit="s")
     steps = None
     if record:
         steps = []
@@ -837,13 +852,17 @@ def _physical_steps(
                     z_m=rec[engine.SREC_Z, :ns].copy(),
                     zdot_m_per_s=rec[engine.SREC_ZD, :ns].copy(),
                     force_N=rec[engine.SREC_FORCE, :ns].copy(),
+                    tyre_compression_m=rec[engine.PSREC_U, :ns].copy() if two else None,
                     warnings=stop_warnings(params, [sag], [travel[i]])
                     + step_warnings(
                         params, np.minimum(travel[i : i + 1], params.max_travel_m), ended[i : i + 1]
-                    ),
+                    )
+                    + (lift_off_warnings(airborne[i : i + 1], unit="s") if two else ()),
                     model=model,
                     sag_m=sag,
                     sag_percent=sag_pct,
+                    airborne_time_s=float(airborne[i]) if two else None,
+                    lift_off=bool(airborne[i] > 0.0) if two else None,
                 )
             )
     return VelocityStepsResult(
@@ -860,4 +879,6 @@ def _physical_steps(
         model=model,
         sag_m=sag,
         sag_percent=sag_pct,
+        airborne_time_s=airborne if two else None,
+        lift_off=airborne > 0.0 if two else None,
     )

@@ -37,4 +37,8 @@ parameters:
       Half of 100 N·s/m for the whole tyre: tyre damping ratios are a few per cent
       (Cossalter 2006, ch. 2); with m_u = 6.5 kg and k_t = 40 kN/m, c_t = 50 N·s/m is a ratio
       c_t / (2 (k_t m_u)^(1/2)) ≈ 0.05 of the wheel on the tyre alone.
-    note: The tyre stays in contact (bilateral); lift-off of the wheel is not modelled.
+    note: >
+      The tyre is a unilateral contact: its force max(0, k_t u + c_t u̇), u the compression
+      from the unloaded tyre (static value (m + m_u) g / k_t), pushes the wheel but never
+      pulls it, so the wheel leaves the ground where that force would become negative
+      (lift-off and touch-down located as events; results report the time off the ground).
