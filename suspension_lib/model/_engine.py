@@ -1181,21 +1181,26 @@ PSREC_UD: int = 5
 
 @njit(inline=INLINE)
 def _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, ydd):
-    """(z̈, ü) of the physical model in the current regime (``air``: no tyre force)."""
+    """(z̈, ü) of the physical model in the current regime (``air``: no tyre force).
+
+    Every parameter is read, and the tyre force computed, before the fork's force kernel:
+    an array read after the inlined kernel (in the branches below) kept numba's reference
+    counting of ``p`` and ``q`` (NRT incref/decref calls) in every evaluation, which the
+    counts in the compiled code showed (5 calls per evaluation; none this way).
+    """
     m = p[I_MASS]
+    seal = p[I_SEAL]
     g = q[Q_G]
+    mu = q[Q_MU]
     two = q[Q_TWO] > 0.5
+    ft = 0.0 if air else tyre_force(q, u, ud)
     if stuck:
         if two:
-            mu = q[Q_MU]
-            ft = 0.0 if air else tyre_force(q, u, ud)
             xdd_u = g - ft / (m + mu)
             return 0.0, xdd_u - ydd
         return 0.0, 0.0
-    f = physical_non_friction_force(p, q, z, zd, stop) + p[I_SEAL] * s
+    f = physical_non_friction_force(p, q, z, zd, stop) + seal * s
     if two:
-        mu = q[Q_MU]
-        ft = 0.0 if air else tyre_force(q, u, ud)
         xdd_u = (f + mu * g - ft) / mu
     else:
         xdd_u = ydd
@@ -1207,9 +1212,11 @@ def _phys_hold(p, q, z, u, ud, stop, air, ydd):
     """Seal force that keeps the fork stuck (ż = 0), N: ``m g − F_nf(z, 0) − m ẍ_u``."""
     m = p[I_MASS]
     g = q[Q_G]
-    if q[Q_TWO] > 0.5:
-        ft = 0.0 if air else tyre_force(q, u, ud)
-        xdd_u = g - ft / (m + q[Q_MU])
+    mu = q[Q_MU]
+    two = q[Q_TWO] > 0.5
+    ft = 0.0 if air else tyre_force(q, u, ud)
+    if two:
+        xdd_u = g - ft / (m + mu)
     else:
         xdd_u = ydd
     return m * g - physical_non_friction_force(p, q, z, 0.0, stop) - m * xdd_u
