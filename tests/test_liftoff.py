@@ -12,37 +12,26 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+from test_physical_model import G, _linear, closed_form_sag  # the same fork, g, sag
 
 from suspension_lib.model import _engine as engine
 from suspension_lib.model import forces, harmonic, physical, transient
 from suspension_lib.model.checks import lift_off_warnings
 from suspension_lib.params import ParameterSet, SystemParams
 
-G = 9.80665
+# The two-mass model's parameters (the bundled 1980s front wheel) and the optf fork.
+PHYS = physical.load_physical()
+OPTF = ParameterSet.load("optf").system
 
 
 @pytest.fixture(scope="module")
 def optf() -> SystemParams:
-    return ParameterSet.load("optf").system
+    return OPTF
 
 
 @pytest.fixture(scope="module")
 def phys() -> physical.PhysicalParams:
-    return physical.load_physical()
-
-
-def _linear(p: SystemParams, **changes: float) -> SystemParams:
-    """Friction, quadratic damping, hydraulic stop and air spring off (a linear fork)."""
-    off = {
-        "seal_friction_N": 0.0,
-        "quadratic_damping_compression_kg_per_m": 0.0,
-        "quadratic_damping_extension_kg_per_m": 0.0,
-        "hydraulic_stop_damping_kg_per_m": 0.0,
-        "air_area_m2": 0.0,
-        "laminar_damping_N_s_per_m": 0.0,
-    }
-    off.update(changes)
-    return p.replace(**off)
+    return PHYS
 
 
 def test_tyre_force_is_never_negative(phys):
@@ -67,19 +56,8 @@ def test_static_equilibrium_of_both_masses(name, seal, phys):
     s = ParameterSet.load(name).system
     if seal is not None:
         s = s.replace(seal_friction_N=seal)
-    m, k, a, v0, mrt, pat = (
-        s.mass_kg,
-        s.spring_rate_N_per_m,
-        s.air_area_m2,
-        s.air_volume_m3,
-        s.air_gas_constant_J,
-        s.atmospheric_pressure_Pa,
-    )
-    # (m g + A p_at − k z)(V0 − A z) = A MRT, the root below V0/A (smaller root).
-    w = m * G + a * pat
-    b = w * a + k * v0
-    c = w * v0 - a * mrt
-    z_exact = 2 * c / (b + math.sqrt(b * b - 4 * k * a * c))
+    m = s.mass_kg
+    z_exact = closed_form_sag(s)  # the quadratic formula, written independently
     u_exact = (m + phys.unsprung_mass_kg) * G / phys.tyre_stiffness_N_per_m
     z_s = physical.static_sag_m(s, phys)
     u_s = physical.static_tyre_deflection_m(s, phys)

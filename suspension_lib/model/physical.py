@@ -32,10 +32,17 @@ contact (period ≈ 4 ms with the listing mass) is resolved with ~125 sub-steps 
 while the steps that do not touch a stop keep the listing's step.
 
 Speed (``benchmarks/bench_physical.py``, ``benchmarks/results/physical.json``; the optf
-16 × 40 surface, medians of 7 in one run on 2 shared cores): listing 128 ms, listing with
-``karnopp`` 153 ms, physical 245 ms (1.9× the listing: the issue's goal of 1.5× is not met
-yet), two masses 288 ms (0.45 ms a point). The force evaluations are the same in number
-(6.6 million against 6.5 million), so the difference is the cost per evaluation.
+16 × 40 surface, medians of 9 in one run on 2 shared cores): listing 123 ms, listing with
+``karnopp`` 148 ms, physical 173 ms (1.40× the listing; the issue's goal is 1.5×), two
+masses 638 ms (1.0 ms a point: the wheel leaves the ground in 356 of the 640 cases, and 80
+of them, at 14.5 Hz and more with 14 mm and more, hop with twice the road's period and
+run to ``max_periods``). The force evaluations of the physical and the listing surface are
+the same in number (6.6 million against 6.5 million); the physical model's evaluation used
+to cost more because of numba's reference counting: an array read after the inlined fork
+kernel in ``_engine._phys_acc`` kept five NRT incref/decref calls (atomic operations) in
+every evaluation (counted in the compiled code; none in the listing's). Reading every
+parameter before the kernel removed them, with bit-identical results (1.9× before, in
+the same conditions).
 """
 
 from __future__ import annotations
