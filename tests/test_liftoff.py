@@ -221,7 +221,7 @@ def test_energy_of_an_undamped_drop(optf, phys):
     scale = (m + mu) * G * 0.05  # the drop's energy
     assert out[6] > 0.05  # off the ground at the start and again after bouncing
     assert u.max() > 0.0 and np.sum(np.diff(np.sign(u)) != 0) >= 3  # landed, left, landed
-    assert np.max(np.abs(energy - energy[0])) <= 1e-5 * scale
+    assert np.max(np.abs(energy - energy[0])) <= 1e-10 * scale
 
 
 # --- results and warnings ------------------------------------------------------------------------
