@@ -496,6 +496,170 @@ def active_bounds(
     return out
 
 
+def polished_optimum(
+    problem: DesignProblem,
+    start: DesignOptimum | Mapping[str, float],
+    bounds: tuple[float, float] = PLAUSIBLE_FACTOR_RANGE,
+    seed: int = 0,
+    max_nfev: int = 1000,
+    probe_points: int = 30,
+    half_width_fraction: float = 0.05,
+    shrink: float = 0.5,
+    min_half_width_fraction: float = 0.005,
+    step_fraction: float = 0.02,
+    final_step_fraction: float = 0.001,
+    max_rounds: int = 60,
+    penalty_weight: float = 1e6,
+) -> DesignOptimum:
+    """Polish an optimum by iterated local search: random probes in a shrinking
+    neighbourhood, the bounded pattern search restarted from every better design found.
+
+    A coordinate pattern search stalls where an active constraint (the travel, the sag band,
+    a bound of the box) runs oblique to the factor axes: every single-factor step is either
+    infeasible or no better, although designs moving several factors at once are. Each
+    round draws ``probe_points`` seeded random designs within ±``h`` (relative, of each
+    factor) of the current design, clipped to ``bounds``. A feasible design better than the
+    current one (when that is feasible; else a lower penalized objective, eq. 6.4) restarts
+    the bounded Hooke-Jeeves search (:func:`suspension_lib.design.hooke_jeeves.hooke_jeeves`,
+    steps ``step_fraction`` down to ``final_step_fraction`` of a factor 1.0) from it and
+    ``h`` goes back to ``half_width_fraction``; a round without improvement halves ``h``
+    (``shrink``). It stops when ``h`` falls below ``min_half_width_fraction``, after
+    ``max_rounds`` rounds or when ``max_nfev`` new evaluations are spent.
+
+    Parameters
+    ----------
+    problem : DesignProblem
+    start : DesignOptimum or mapping
+        The optimum to polish, or factor → value of the varied factors.
+    bounds : (low, high)
+        Hard bounds of every varied factor (default :data:`PLAUSIBLE_FACTOR_RANGE`); the
+        start is clipped to them.
+    seed : int
+        Seed of the probes (:func:`numpy.random.default_rng`): same seed, same result.
+    max_nfev : int
+        Budget of new (uncached) evaluations of the whole polish.
+    probe_points : int
+        Random designs per round.
+    half_width_fraction, shrink, min_half_width_fraction : float
+        Initial relative half-width of the neighbourhood, its factor after a round without
+        improvement, and the smallest one tried.
+    step_fraction, final_step_fraction : float
+        Initial and final step of the restarted pattern search (absolute, in factor units).
+    max_rounds : int
+        Most probe rounds.
+    penalty_weight : float
+        The exterior penalty's weight r (eq. 6.4).
+
+    Returns
+    -------
+    DesignOptimum
+        ``method="polish"``; ``objective_initial`` is the objective of the (clipped) start,
+        ``history`` the objective of every accepted design (the start first),
+        ``improved_by_random_search`` whether any probe improved. Never worse than the
+        start: a design is only accepted when better.
+
+    Examples
+    --------
+    A constraint x_k + x_Fseal ≥ 2 oblique to the axes: the pattern search stalls on it at
+    (1, 1); the polish slides along it towards the optimum (k = 5, Fseal = 0.2 is not
+    feasible; the best is Fseal = 0.2, k ≥ 1.8, objective 0.2).
+
+    >>> from suspension_lib import params
+    >>> from suspension_lib.design.problem import DesignProblem
+    >>> base = params.load("optf").system
+    >>> def u(system):
+    ...     k = system.spring_rate_N_per_m / base.spring_rate_N_per_m
+    ...     f = system.seal_friction_N / base.seal_friction_N
+    ...     return {"objective": f, "margin": k + f - 2.0}
+    >>> p = DesignProblem(base, u, variables=("k", "Fseal"), margins=("margin",))
+    >>> hj = optimize_design(p, method="hooke_jeeves", bounds=(0.2, 5.0))
+    >>> round(hj.objective_final, 2)
+    1.0
+    >>> pol = polished_optimum(p, hj, seed=0, max_nfev=300)
+    >>> pol.objective_final < 0.5, pol.feasible
+    (True, True)
+    """
+    names = list(problem.variables)
+    factors = start.factors if isinstance(start, DesignOptimum) else start
+    low, high = (float(b) for b in bounds)
+    if not 0.0 <= low <= high:
+        raise ParameterError(f"bounds: need 0 <= low <= high (got {bounds})")
+    if not (0.0 < shrink < 1.0 and 0.0 < min_half_width_fraction <= half_width_fraction):
+        raise ParameterError(
+            "polished_optimum: need 0 < shrink < 1 and 0 < min_half_width_fraction <= "
+            f"half_width_fraction (got {shrink}, {min_half_width_fraction}, "
+            f"{half_width_fraction})"
+        )
+    x = np.clip(np.array([float(factors[v]) for v in names]), low, high)
+    t0 = time.perf_counter()
+    calls0 = problem.evaluations
+    constraints = problem.constraints()
+    penalized = hooke_jeeves.exterior_penalty(problem.objective, constraints, penalty_weight)
+    start_value = problem.objective(x)
+    feasible = problem.feasible(x)
+    best = penalized(x)
+    history = [start_value]
+    rng = np.random.default_rng(seed)
+    h = half_width_fraction
+    improved = False
+
+    def left() -> int:
+        return max_nfev - (problem.evaluations - calls0)
+
+    def target(point: np.ndarray) -> float:
+        # Once feasible, an infeasible design counts as worse (as in the pattern search).
+        if feasible and not problem.feasible(point):
+            return math.inf
+        return penalized(point)
+
+    for _ in range(max_rounds):
+        if h < min_half_width_fraction or left() <= 0:
+            break
+        probe = hooke_jeeves.random_search(
+            target,
+            x,
+            h * np.maximum(x, 1e-3),
+            n_shots=1,
+            n_tests=probe_points,
+            seed=int(rng.integers(2**31)),
+            lower=low,
+            upper=high,
+            max_nfev=left() + 1,
+        )
+        if not probe.fun < best:
+            h *= shrink
+            continue
+        improved = True
+        x, best = np.asarray(probe.x, float), float(probe.fun)
+        feasible = feasible or problem.feasible(x)
+        history.append(problem.objective(x))
+        if left() > 0:
+            res = hooke_jeeves.hooke_jeeves(
+                problem.objective,
+                x,
+                step=step_fraction,
+                min_step=final_step_fraction,
+                max_nfev=left(),
+                constraints=constraints,
+                penalty_weight=penalty_weight,
+                bounds=(low, high),
+            )
+            if target(res.x) < best:
+                x, best = np.asarray(res.x, float), target(res.x)
+                history.append(problem.objective(x))
+        h = half_width_fraction
+    return _optimum(
+        problem,
+        "polish",
+        x,
+        start_value,
+        t0,
+        calls0,
+        improved_by_random_search=improved,
+        history=history,
+    )
+
+
 def factor_direction(value: float, tolerance: float = 0.005) -> int:
     """−1 (decreased), 0 (unchanged within ``tolerance``) or +1 (increased) of a factor.
 
@@ -558,5 +722,6 @@ __all__ = [
     "local_minima",
     "optimize_design",
     "perturbed_starts",
+    "polished_optimum",
     "random_start_optima",
 ]
