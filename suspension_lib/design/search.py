@@ -537,7 +537,10 @@ def polished_optimum(
     seed : int
         Seed of the probes (:func:`numpy.random.default_rng`): same seed, same result.
     max_nfev : int
-        Budget of new (uncached) evaluations of the whole polish.
+        Budget of new (uncached) evaluations of the whole polish. Each probe round and
+        each pattern search gets what is left; the pattern search does not count the trial
+        designs it rejects as infeasible (it counts calls of the penalized objective), so
+        the last one can overrun the budget by those. ``nfev`` of the result is the true count.
     probe_points : int
         Random designs per round.
     half_width_fraction, shrink, min_half_width_fraction : float
