@@ -134,6 +134,19 @@ def git(*args: str) -> str:
     return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True).stdout.strip()
 
 
+def minima_records(starts, variables) -> list[dict]:
+    """The distinct minima of a set of random-start optima, as JSON records."""
+    return [
+        {
+            "objective": m["objective"],
+            "factors": {f: m["factors"][f] for f in variables},
+            "seeds": m["seeds"],
+            "factor_range": {f: list(m["factor_range"][f]) for f in variables},
+        }
+        for m in starts.distinct_minima()
+    ]
+
+
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--max-nfev", type=int, default=1500, help="evaluations per start, in all")
@@ -218,15 +231,7 @@ def main(argv: list[str] | None = None) -> dict:
             "spread_percent": finite(spread),
             "feasible_runs": len(feasible),
             "robust": bool(spread <= out["robust_spread_percent"] and len(feasible) == len(SEEDS)),
-            "minima": [
-                {
-                    "objective": m["objective"],
-                    "factors": {f: m["factors"][f] for f in variables},
-                    "seeds": m["seeds"],
-                    "factor_range": {f: list(m["factor_range"][f]) for f in variables},
-                }
-                for m in starts.distinct_minima()
-            ],
+            "minima": minima_records(starts, variables),
             "differential_evolution": optimum_record(de, variables, bounds),
             "seconds": round(time.perf_counter() - t0, 1),
         }

@@ -143,15 +143,7 @@ def main(argv: list[str] | None = None) -> dict:
             "robust": bool(
                 spread <= out["robust_spread_percent"] and all(o.feasible for o in optima)
             ),
-            "minima": [
-                {
-                    "objective": m["objective"],
-                    "factors": {f: m["factors"][f] for f in variables},
-                    "seeds": m["seeds"],
-                    "factor_range": {f: list(m["factor_range"][f]) for f in variables},
-                }
-                for m in starts.distinct_minima()
-            ],
+            "minima": physical_optima.minima_records(starts, variables),
             "best": {
                 "seed": starts.seeds[starts.optima.index(starts.best)],
                 "objective": starts.best.objective_final,
