@@ -113,3 +113,28 @@ def test_uncertain_corrections_give_an_alternative():
     assert len(uncertain) >= 4
     assert (uncertain.alternative != "").all()
     assert len(thesis.corrections("7.4")) == (fixes.table == "7.4").sum()
+
+
+def test_table_provenance_values_equal_the_thesis_table():
+    # A parameter value with provenance "table" (the existing design of Table 6.1) is an input
+    # copied into the set's YAML; it must equal data/thesis/table_6_1.csv, so the two copies
+    # can never drift apart.
+    from suspension_lib import params
+    from suspension_lib.design.factors import DESIGN_FACTORS
+
+    existing = thesis.load_table("6.1").set_index("parameter")["existing"]
+    factor_of = {key: f for f, keys in DESIGN_FACTORS.items() for key in keys}
+    checked = 0
+    for name in params.list_sets():
+        pset = params.load(name)
+        entries = [(key, getattr(pset.system, key), prov) for key, prov in pset.provenance.items()]
+        entries += [
+            (key, a.value, a.provenance) for key, alts in pset.alternatives.items() for a in alts
+        ]
+        for key, value, prov in entries:
+            if prov.kind != "table" or "Table 6.1" not in prov.source:
+                continue
+            assert key in factor_of, (name, key, prov.source)
+            assert value == pytest.approx(existing[factor_of[key]], rel=1e-12), (name, key)
+            checked += 1
+    assert checked >= 9  # existing_design's five, and the table alternatives of optf and optt
