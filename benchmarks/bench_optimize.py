@@ -1,21 +1,27 @@
-"""Benchmark of the chapter 6 optimization: the 5-parameter frequency-domain search.
+"""Benchmark of the chapter 6 optimization: the 5-variable frequency-domain search.
 
 Usage::
 
     .venv/bin/python benchmarks/bench_optimize.py [--repeats 3] [--max-nfev 1500] [--json PATH]
 
 Times :func:`suspension_lib.design.search.optimize_design` as ``suspension optimize
-frequency optf`` runs it (Hooke-Jeeves + random search from all factors 1.0, seed 0, a total
-budget of ``--max-nfev`` evaluations) with the thesis's sequential polling and with the
-batched complete poll (``poll="batched"``), alternating, ``--repeats`` runs each after a
-warm-up (compilation); it prints the medians, their ratio and both optima against the
-issue's goal (≤ 5 s, objective within 1e-3 relative or better).
+frequency optf`` runs it (its default ``--vars`` in their order, Hooke-Jeeves + random search
+from all factors 1.0, seed 0, a total budget of ``--max-nfev`` evaluations) in four
+configurations, round-robin, ``--repeats`` runs each after a warm-up (compilation):
 
-It also prints the distribution of the periods the engine integrated per steady-state case,
-for the optimizer's visits (every case of every U_f evaluation of one run of each polling)
-and for the 16 × 40 surface of ``optf`` (the listing's amplitudes × 0.5 … 20 Hz), and, as
-before, one evaluation of U_f with the compiled engine and with the plain ``solve_ivp``
-(LSODA) reference implementation of ``benchmarks/bench_engine.py``.
+* ``listing/sequential``: the thesis's period-by-period settling and sequential polling, the
+  command's default before issue #15 and what chapter 6 of the book uses: the baseline;
+* ``accelerated/sequential``: the command's default now (``--steady-state accelerated``);
+* ``accelerated/batched`` and ``listing/batched``: the complete poll (``--poll batched``).
+
+It prints the medians, each one's ratio to the baseline, and each optimum against the
+issue's goal (≤ 5 s median, objective within 1e-3 relative of the baseline's or better),
+the optimum's U_f also re-evaluated with the listing's settling (so that both are judged by
+the same numerics). It prints the distribution of the periods the engine integrated per
+steady-state case for the optimizer's visits (every case of every U_f evaluation of the first
+run of each configuration) and for the 16 × 40 surface of ``optf`` (the listing's
+amplitudes × 0.5 … 20 Hz), and one evaluation of U_f with the compiled engine and with the
+plain ``solve_ivp`` (LSODA) reference implementation of ``benchmarks/bench_engine.py``.
 """
 
 from __future__ import annotations
@@ -34,6 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_engine import reference_tr  # noqa: E402  (the shared solve_ivp reference)
 
 from suspension_lib import params  # noqa: E402
+from suspension_lib.cli.optimize import DEFAULT_VARS  # noqa: E402
 from suspension_lib.design.problem import chapter6_problem  # noqa: E402
 from suspension_lib.design.search import optimize_design  # noqa: E402
 from suspension_lib.model import _engine as engine  # noqa: E402
@@ -44,8 +51,16 @@ from suspension_lib.performance.listing import listing_frequencies_hz  # noqa: E
 TARGET_S = 5.0
 """The issue's goal for the default 5-variable frequency-domain search, s (median)."""
 RELATIVE_TOLERANCE = 1e-3
-"""The optimum must match the sequential one within this, relative, or be better."""
-POLLS = ("sequential", "batched")
+"""The optimum must match the baseline's within this, relative, or be better."""
+BASELINE = "listing/sequential"
+DEFAULT = "accelerated/sequential"
+CONFIGS: dict[str, tuple[bool, str]] = {
+    BASELINE: (False, "sequential"),
+    DEFAULT: (True, "sequential"),
+    "accelerated/batched": (True, "batched"),
+    "listing/batched": (False, "batched"),
+}
+"""Name → (accelerate, poll)."""
 
 
 class PeriodRecorder:
@@ -115,10 +130,16 @@ def uf_solve_ivp(system, base) -> float:
     return float(np.sum((index[:-1] + index[1:]) * step / 2.0))
 
 
-def search(base, poll: str, max_nfev: int):
-    """The CLI's search: seed 0, ``max_nfev`` for each pattern search and for the whole run."""
+def problem_of(base, accelerate: bool):
+    """The command's problem: U_f of the listing model over its default ``--vars``."""
+    return chapter6_problem(base, "frequency", variables=DEFAULT_VARS, accelerate=accelerate)
+
+
+def search(base, config: str, max_nfev: int):
+    """The command's search: seed 0, ``max_nfev`` for each pattern search and the whole run."""
+    accelerate, poll = CONFIGS[config]
     return optimize_design(
-        chapter6_problem(base, "frequency"),
+        problem_of(base, accelerate),
         seed=0,
         max_nfev=max_nfev,
         max_total_nfev=max_nfev,
@@ -129,41 +150,57 @@ def search(base, poll: str, max_nfev: int):
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--max-nfev", type=int, default=1500, help="the CLI's default budget")
+    ap.add_argument("--max-nfev", type=int, default=1500, help="the command's default budget")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     base = params.load("optf").system
     max_periods = int(harmonic.DEFAULT_NUMERICS["max_periods"])
-    for poll in POLLS:  # warm-up: compile
-        search(base, poll, 20)
+    for config in CONFIGS:  # warm-up: compile
+        search(base, config, 20)
 
-    runs: dict[str, list[float]] = {poll: [] for poll in POLLS}
+    runs: dict[str, list[float]] = {c: [] for c in CONFIGS}
     optima = {}
     visits = {}
     for r in range(args.repeats):
-        for poll in POLLS:
+        for config in CONFIGS:
             if r == 0:
                 with PeriodRecorder() as rec:
-                    opt = search(base, poll, args.max_nfev)
-                visits[poll] = rec
+                    opt = search(base, config, args.max_nfev)
+                visits[config] = rec
             else:
-                opt = search(base, poll, args.max_nfev)
-            runs[poll].append(opt.seconds)
-            optima[poll] = opt
-    medians = {poll: statistics.median(runs[poll]) for poll in POLLS}
-    ratio = medians["sequential"] / medians["batched"]
-    u_seq = optima["sequential"].objective_final
-    u_bat = optima["batched"].objective_final
-    same = u_bat <= u_seq * (1.0 + RELATIVE_TOLERANCE)
-    met = medians["batched"] <= TARGET_S
+                opt = search(base, config, args.max_nfev)
+            runs[config].append(opt.seconds)
+            optima[config] = opt
+    medians = {c: statistics.median(runs[c]) for c in CONFIGS}
+    listing_problem = problem_of(base, False)
 
-    surface_periods = harmonic.surface(
-        base, indices.listing_amplitudes()[1], np.linspace(0.5, 20.0, 40)
-    ).periods.ravel()
-    dists = {f"optimizer_{poll}": distribution(visits[poll].all(), max_periods) for poll in POLLS}
-    dists["surface_16x40"] = distribution(surface_periods, max_periods)
+    def listing_uf(opt) -> float:
+        return listing_problem.objective(np.array([opt.factors[v] for v in DEFAULT_VARS]))
 
-    problem = chapter6_problem(base, "frequency")
+    u_base = optima[BASELINE].objective_final
+    judged = {}
+    for config, opt in optima.items():
+        u_listing = listing_uf(opt)
+        judged[config] = {
+            "same_or_better": bool(opt.objective_final <= u_base * (1.0 + RELATIVE_TOLERANCE)),
+            "same_or_better_listing_numerics": bool(
+                u_listing <= u_base * (1.0 + RELATIVE_TOLERANCE)
+            ),
+            "objective_final_listing_numerics": u_listing,
+        }
+    met = medians[DEFAULT] <= TARGET_S and judged[DEFAULT]["same_or_better_listing_numerics"]
+
+    surface_periods = {
+        name: harmonic.surface(
+            base, indices.listing_amplitudes()[1], np.linspace(0.5, 20.0, 40), accelerate=acc
+        ).periods.ravel()
+        for name, acc in (("listing", False), ("accelerated", True))
+    }
+    dists = {f"optimizer {c}": distribution(visits[c].all(), max_periods) for c in CONFIGS}
+    for name, periods in surface_periods.items():
+        dists[f"surface_16x40 {name}"] = distribution(periods, max_periods)
+
+    problem = listing_problem
     engine_times = []
     for i in range(5):
         x = np.ones(5) * (1.0 + 0.01 * (i + 1))  # distinct points: no cache hits
@@ -181,20 +218,22 @@ def main() -> None:
         "repeats": args.repeats,
         "target_s": TARGET_S,
         "target_met": met,
-        "same_optimum": same,
-        "ratio_sequential_over_batched": ratio,
+        "baseline": BASELINE,
+        "default": DEFAULT,
         **{
-            poll: {
-                "seconds_median": medians[poll],
-                "runs_s": runs[poll],
-                "evaluations": optima[poll].nfev,
-                "engine_calls": visits[poll].calls,
-                "engine_s_first_run": visits[poll].engine_s,
-                "objective_initial": optima[poll].objective_initial,
-                "objective_final": optima[poll].objective_final,
-                "factors": optima[poll].factors,
+            config: {
+                "seconds_median": medians[config],
+                "ratio_baseline_over_this": medians[BASELINE] / medians[config],
+                "runs_s": runs[config],
+                "evaluations": optima[config].nfev,
+                "engine_calls": visits[config].calls,
+                "engine_s_first_run": visits[config].engine_s,
+                "objective_initial": optima[config].objective_initial,
+                "objective_final": optima[config].objective_final,
+                **judged[config],
+                "factors": optima[config].factors,
             }
-            for poll in POLLS
+            for config in CONFIGS
         },
         "periods": dists,
         "uf_engine_s": t_eval,
@@ -204,22 +243,23 @@ def main() -> None:
         "uf_solve_ivp": u_ref,
     }
     print(
-        f"5-parameter frequency-domain search (suspension optimize frequency optf, "
+        f"5-variable frequency-domain search (suspension optimize frequency optf, "
         f"{args.max_nfev} evaluations at most), medians of {args.repeats} runs:"
     )
-    for poll in POLLS:
-        o = optima[poll]
-        times = ", ".join(f"{t:.2f}" for t in runs[poll])
+    for config in CONFIGS:
+        o = optima[config]
+        times = ", ".join(f"{t:.2f}" for t in runs[config])
+        verdict = "same or better" if judged[config]["same_or_better_listing_numerics"] else "WORSE"
         print(
-            f"  {poll:>10}: {medians[poll]:6.2f} s (runs {times})"
-            f", {o.nfev} evaluations in {visits[poll].calls} engine calls, "
-            f"U_f {o.objective_initial:.4f} -> {o.objective_final:.6g}"
+            f"  {config:>22}: {medians[config]:6.2f} s ({medians[BASELINE] / medians[config]:5.2f}x"
+            f"; runs {times}), {o.nfev} evaluations in {visits[config].calls} engine calls, "
+            f"U_f {o.objective_initial:.4f} -> {o.objective_final:.6g} (listing settling "
+            f"{judged[config]['objective_final_listing_numerics']:.6g}: {verdict})"
         )
-    goal = "met" if met else f"missed by {medians['batched'] / TARGET_S:.1f}x"
+    goal = "met" if met else "missed"
     print(
-        f"  ratio sequential/batched {ratio:.2f}x; batched optimum "
-        f"{'the same or better' if same else 'WORSE'} (relative tolerance "
-        f"{RELATIVE_TOLERANCE:g}); goal {TARGET_S:.0f} s: {goal}"
+        f"  goal: {DEFAULT} in <= {TARGET_S:.0f} s with the baseline's optimum within "
+        f"{RELATIVE_TOLERANCE:g} relative or better: {goal}"
     )
     print("periods per steady-state case:")
     for name, d in dists.items():

@@ -2,21 +2,13 @@
 
 Usage::
 
-    .venv/bin/python benchmarks/bench_steady.py [--repeats 7] [--optimizer-repeats 1]
-                                                [--max-nfev 1500] [--json PATH]
+    .venv/bin/python benchmarks/bench_steady.py [--repeats 7] [--json PATH]
 
-In the same run, alternating the two variants after a warm-up (compilation):
-
-* the 16 × 40 TR surface of ``optf`` (the listing's amplitudes × 0.5 … 20 Hz, ``thesis``
-  stick model), the thesis's period-by-period settling (default) against the accelerated
-  run: medians of ``--repeats`` engine times, their ratio, the periods integrated and the
-  largest relative TR difference;
-* the chapter 6 frequency-domain search (``suspension optimize frequency optf``: 5 variables,
-  Hooke-Jeeves + random search, seed 0, ``--max-nfev`` evaluations), sequential and batched
-  poll, each with and without the acceleration (``--optimizer-repeats`` runs each): wall
-  times, the optimum U_f, and the periods per steady-state case of the optimizer's visits.
-  The optimizer has no numerical options of its own, so the acceleration is switched on
-  through :data:`suspension_lib.model.harmonic.DEFAULT_NUMERICS` for those runs.
+In the same run, alternating the two variants after a warm-up (compilation): the 16 × 40 TR
+surface of ``optf`` (the listing's amplitudes × 0.5 … 20 Hz, ``thesis`` stick model), the
+thesis's period-by-period settling (default) against the accelerated run: medians of
+``--repeats`` engine times, their ratio, the periods integrated and the largest relative TR
+difference. The optimizer with and without the acceleration is ``bench_optimize.py``'s.
 """
 
 from __future__ import annotations
@@ -25,21 +17,15 @@ import argparse
 import json
 import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_optimize import PeriodRecorder, describe, distribution, search  # noqa: E402
-
 from suspension_lib import params  # noqa: E402
 from suspension_lib.model import harmonic  # noqa: E402
 from suspension_lib.performance import indices  # noqa: E402
-
-TARGET_S = 5.0
-"""The issue's goal for the default 5-variable frequency-domain search, s."""
 
 
 def surface_times(base, repeats: int) -> dict:
@@ -67,44 +53,9 @@ def surface_times(base, repeats: int) -> dict:
     }
 
 
-def optimizer_runs(base, repeats: int, max_nfev: int) -> dict:
-    max_periods = int(harmonic.DEFAULT_NUMERICS["max_periods"])
-    out = {}
-    for poll in ("sequential", "batched"):
-        for acc in (False, True):
-            harmonic.DEFAULT_NUMERICS["accelerate"] = acc
-            try:
-                search(base, poll, 20)  # warm-up
-                secs = []
-                for r in range(repeats):
-                    if r == 0:
-                        with PeriodRecorder() as rec:
-                            t0 = time.perf_counter()
-                            opt = search(base, poll, max_nfev)
-                            secs.append(time.perf_counter() - t0)
-                    else:
-                        t0 = time.perf_counter()
-                        opt = search(base, poll, max_nfev)
-                        secs.append(time.perf_counter() - t0)
-            finally:
-                harmonic.DEFAULT_NUMERICS["accelerate"] = False
-            key = f"{poll}{'+accelerate' if acc else ''}"
-            out[key] = {
-                "seconds_median": statistics.median(secs),
-                "runs_s": secs,
-                "evaluations": opt.nfev,
-                "objective_final": opt.objective_final,
-                "factors": opt.factors,
-                "periods": distribution(rec.all(), max_periods),
-            }
-    return out
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=7)
-    ap.add_argument("--optimizer-repeats", type=int, default=1)
-    ap.add_argument("--max-nfev", type=int, default=1500)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
     base = params.load("optf").system
@@ -120,23 +71,6 @@ def main() -> None:
         f"{surf['max_relative_tr_difference']:.2e}"
     )
     rows = {"surface_16x40": surf}
-    if args.optimizer_repeats > 0:
-        opt = optimizer_runs(base, args.optimizer_repeats, args.max_nfev)
-        rows["optimizer"] = opt
-        print(f"5-variable U_f search ({args.max_nfev} evaluations at most), wall time:")
-        for key, o in opt.items():
-            print(
-                f"  {key:>22}: {o['seconds_median']:7.2f} s, {o['evaluations']} evaluations, "
-                f"U_f {o['objective_final']:.6g}"
-            )
-            print(
-                describe("    periods", o["periods"], int(harmonic.DEFAULT_NUMERICS["max_periods"]))
-            )
-        best = min(o["seconds_median"] for o in opt.values())
-        print(
-            f"  fastest {best:.2f} s; goal {TARGET_S:.0f} s "
-            f"{'met' if best <= TARGET_S else 'missed'}"
-        )
     if args.json:
         args.json.write_text(json.dumps(rows, indent=1, allow_nan=False) + "\n")
 

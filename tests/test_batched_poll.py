@@ -199,3 +199,24 @@ def test_optimize_cli_batched_poll(capsys):
     assert out["objective_final"] <= out["objective_initial"]
     assert cli.main([*args, "--poll", "complete"]) == 2
     assert "--poll" in capsys.readouterr().err
+
+
+def test_optimize_cli_steady_state_option(capsys):
+    """U_f of the listing model takes the accelerated steady states by default; --steady-state
+    listing is the thesis's settling (the book's ch6 problem, to the bit); the option is
+    refused where it does not apply."""
+    import json
+
+    from suspension_lib.cli import main as cli
+
+    args = ["optimize", "frequency", "optf", "--vars", "k", "--max-nfev", "6", "--json"]
+    assert cli.main(args) == 0
+    fast = json.loads(capsys.readouterr().out)
+    assert cli.main([*args, "--steady-state", "listing"]) == 0
+    listing = json.loads(capsys.readouterr().out)
+    assert fast["steady_state"] == "accelerated" and listing["steady_state"] == "listing"
+    book = chapter6_problem(params.load("optf").system, "frequency", variables=("k",))
+    assert listing["objective_initial"] == book.objective(np.ones(1))
+    assert fast["objective_initial"] == pytest.approx(listing["objective_initial"], rel=1e-3)
+    assert cli.main(["optimize", "time", "optf", "--steady-state", "accelerated"]) == 2
+    assert "only for U_f of the listing model" in capsys.readouterr().err

@@ -89,3 +89,60 @@ def test_off_by_default_and_bit_identical(optf):
     b = harmonic.surface(optf, [0.0127], [1.5, 3.0], accelerate=False)
     assert np.array_equal(a.transmissibility, b.transmissibility)
     assert harmonic.DEFAULT_NUMERICS["accelerate"] is False
+
+
+def _undamped(optf):
+    """optf with every damping and friction term removed: a forced conservative oscillator,
+    whose period map preserves area (det J = 1), so no steady state attracts it."""
+    return optf.replace(
+        seal_friction_N=0.0,
+        guide_friction_N=0.0,
+        quadratic_damping_compression_kg_per_m=0.0,
+        quadratic_damping_extension_kg_per_m=0.0,
+        hydraulic_stop_damping_kg_per_m=0.0,
+        laminar_damping_N_s_per_m=0.0,
+    )
+
+
+def test_an_undamped_design_stops_early_not_converged(optf):
+    """The default integrates it to max_periods in vain; the accelerated run predicts that it
+    cannot settle and stops after GIVE_UP_ESTIMATES estimates, also not converged."""
+    from suspension_lib.model import _engine
+
+    p = _undamped(optf)
+    slow = harmonic.steady_state(p, 0.0127, 3.0)
+    fast = harmonic.steady_state(p, 0.0127, 3.0, accelerate=True)
+    assert not slow.converged and slow.periods == harmonic.DEFAULT_NUMERICS["max_periods"]
+    assert not fast.converged
+    assert fast.periods <= 3 + _engine.GIVE_UP_ESTIMATES + 1 < slow.periods
+    assert fast.warnings and any("converge" in w for w in fast.warnings)
+
+
+def test_a_slowly_settling_damped_design_is_not_given_up(optf):
+    """ζ = 0.002 (the default needs hundreds of periods): the map contracts, so the estimates
+    extrapolate it instead of giving it up, to the exact transmissibility."""
+    m, k = optf.mass_kg, optf.spring_rate_N_per_m
+    c = 2 * 0.002 * math.sqrt(k * m)
+    p = _undamped(optf).replace(air_area_m2=0.0, laminar_damping_N_s_per_m=c)
+    w = 1.3 * math.sqrt(k / m)
+    exact = math.sqrt((k**2 + (c * w) ** 2) / ((k - m * w**2) ** 2 + (c * w) ** 2))
+    fast = harmonic.steady_state(p, 0.0127, w / (2 * math.pi), accelerate=True)
+    assert fast.converged and fast.periods <= 12
+    assert fast.transmissibility == pytest.approx(exact, rel=1e-4)
+
+
+def test_the_optimizer_problem_takes_the_acceleration_and_refuses_it_elsewhere(optf):
+    from suspension_lib.design.problem import chapter6_problem
+    from suspension_lib.params import ParameterError
+
+    x = np.ones(5)
+    listing = chapter6_problem(optf, "frequency").objective(x)
+    fast = chapter6_problem(optf, "frequency", accelerate=True)
+    assert fast.objective(x) == pytest.approx(listing, rel=1e-3)
+    assert fast.evaluate_many([x * 1.1])[0]["objective"] == pytest.approx(
+        chapter6_problem(optf, "frequency").objective(x * 1.1), rel=1e-3
+    )
+    with pytest.raises(ParameterError, match="listing model"):
+        chapter6_problem(optf, "time", accelerate=True)
+    with pytest.raises(ParameterError, match="listing model"):
+        chapter6_problem(optf, "frequency", model="physical", accelerate=True)

@@ -3,7 +3,8 @@
 ::
 
     suspension optimize frequency|time NAME|FILE [--vars k,V0,Fseal,T,Thyd] [--seed N]
-                        [--max-nfev N] [--poll sequential|batched] [--set KEY=VALUE ...]
+                        [--max-nfev N] [--poll sequential|batched]
+                        [--steady-state accelerated|listing] [--set KEY=VALUE ...]
                         [--model listing|physical|physical-2dof] [--json]
 
 ``--model physical`` (or ``physical-2dof``) optimizes the physical model with the ride-height
@@ -14,6 +15,13 @@ result then carries the sag and the bottom-out margin at the optimum.
 ``--poll batched`` evaluates the pattern search's 2n poll points (and the random points) in one
 engine call each: much faster, but a different path (see
 :mod:`suspension_lib.design.hooke_jeeves`); the default is the thesis's sequential polling.
+
+U_f of the listing model (``frequency``) takes its steady states with the engine's
+acceleration by default (``--steady-state accelerated``: extrapolation of the period map, and
+an early stop, not converged, of a case that cannot settle within the periods allowed, such
+as an undamped design; ``accelerate`` in :mod:`suspension_lib.model.harmonic`): about 10x
+faster than the thesis's period-by-period settling, which ``--steady-state listing`` keeps
+(what chapter 6 of the book uses). ``benchmarks/bench_optimize.py`` compares the two.
 
 The result carries warnings for an infeasible optimum (exit status 1) and for a degenerate one:
 a factor below :data:`DEGENERATE_LOW` or above :data:`DEGENERATE_HIGH` (the listing model has no
@@ -67,6 +75,10 @@ def degenerate_warnings(factors: dict[str, float]) -> list[str]:
     return out
 
 
+DEFAULT_VARS: tuple[str, ...] = ("k", "V0", "Fseal", "T", "Thyd")
+"""The factors ``--vars`` varies by default (in this order: the pattern search's)."""
+
+
 def cmd_optimize(args: argparse.Namespace) -> int:
     from suspension_lib.design.factors import FACTOR_ORDER, check_variables
     from suspension_lib.design.problem import chapter6_problem
@@ -87,8 +99,18 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         _fail(f"--seed: must be >= 0 (got {args.seed})")
     if args.model != "listing" and args.poll == "batched":
         _fail("--poll batched: the physical models have no batched objective (use sequential)")
+    applies = args.model == "listing" and args.domain == "frequency"
+    if args.steady_state == "accelerated" and not applies:
+        _fail("--steady-state accelerated: only for U_f of the listing model (frequency)")
+    steady = (args.steady_state or "accelerated") if applies else None
     try:
-        problem = chapter6_problem(pset.system, args.domain, variables=variables, model=args.model)
+        problem = chapter6_problem(
+            pset.system,
+            args.domain,
+            variables=variables,
+            model=args.model,
+            accelerate=steady == "accelerated",
+        )
     except (ParameterError, ValueError) as exc:
         _fail(str(exc))
     bar = None
@@ -138,6 +160,7 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         "degenerate": any(w.startswith("degenerate") for w in warnings),
         "improved_by_random_search": opt.improved_by_random_search,
         "poll": args.poll,
+        "steady_state": steady,
         "model": args.model,
     }
     if args.model != "listing":
@@ -152,7 +175,9 @@ def add_parser(sub: Any) -> None:
     p_opt = sub.add_parser("optimize", help="optimize the design factors (chapter 6)")
     p_opt.add_argument("domain", choices=("frequency", "time"))
     add_set_arguments(p_opt)
-    p_opt.add_argument("--vars", default="k,V0,Fseal,T,Thyd", help="factors to vary (comma list)")
+    p_opt.add_argument(
+        "--vars", default=",".join(DEFAULT_VARS), help="factors to vary (comma list)"
+    )
     p_opt.add_argument("--seed", type=int, default=0, help="seed of the random search (>= 0)")
     p_opt.add_argument(
         "--max-nfev", type=int, default=1500, help="evaluation budget of the whole run"
@@ -162,6 +187,13 @@ def add_parser(sub: Any) -> None:
         choices=("sequential", "batched"),
         default="sequential",
         help="pattern-search polling: the thesis's sequential one, or all poll points at once",
+    )
+    p_opt.add_argument(
+        "--steady-state",
+        choices=("accelerated", "listing"),
+        default=None,
+        help="U_f's steady states: accelerated (default for the listing model's U_f) or the "
+        "thesis's period-by-period settling (listing, what the book uses)",
     )
     add_model_argument(p_opt)
     p_opt.set_defaults(func=cmd_optimize)

@@ -29,7 +29,7 @@ import numpy as np
 from suspension_lib.model import physical as physical_model
 from suspension_lib.model.forces import air_spring_force_N, air_spring_stiffness_N_per_m
 from suspension_lib.model.physical import PhysicalParams, RideHeightBand
-from suspension_lib.params import SystemParams
+from suspension_lib.params import ParameterError, SystemParams
 from suspension_lib.performance import indices
 from suspension_lib.performance.listing import listing_velocities
 
@@ -40,6 +40,7 @@ def frequency_objective(
     stick: str = "thesis",
     model: str = "listing",
     physical: PhysicalParams | None = None,
+    accelerate: bool = False,
 ) -> dict[str, float]:
     """U_f of one design and its parts (eq. 6.1, OPTF UREAL).
 
@@ -55,6 +56,10 @@ def frequency_objective(
         The model (module docstring).
     physical : PhysicalParams, optional
         Parameters of the physical model (default: the bundled ones).
+    accelerate : bool
+        The steady states with the opt-in acceleration of
+        :mod:`suspension_lib.model.harmonic` (``accelerate``; listing model only); default
+        the thesis's period-by-period settling.
 
     Returns
     -------
@@ -74,7 +79,9 @@ def frequency_objective(
     (['objective', 'max_travel_m'], 13.091)
     """
     if physical_model.check_model(model) == "listing":
-        return frequency_objectives([system], base=base, stick=stick)[0]
+        return frequency_objectives([system], base=base, stick=stick, accelerate=accelerate)[0]
+    if accelerate:
+        raise ParameterError("accelerate: the steady-state acceleration is for the listing model")
     r = indices.frequency_index(system, base, stick, model=model, physical=physical)
     return {
         **_frequency_parts(r),
@@ -118,7 +125,10 @@ def _frequency_parts(r: indices.FrequencyIndexResult) -> dict[str, float]:
 
 
 def frequency_objectives(
-    systems: Sequence[SystemParams], base: SystemParams | None = None, stick: str = "thesis"
+    systems: Sequence[SystemParams],
+    base: SystemParams | None = None,
+    stick: str = "thesis",
+    accelerate: bool = False,
 ) -> list[dict[str, float]]:
     """:func:`frequency_objective` of many designs in one engine call (parallel over cases).
 
@@ -133,6 +143,8 @@ def frequency_objectives(
         The unscaled set f1 comes from; each design's own if omitted.
     stick : str
         Stick model.
+    accelerate : bool
+        As :func:`frequency_objective`.
 
     Returns
     -------
@@ -150,7 +162,9 @@ def frequency_objectives(
     """
     return [
         _frequency_parts(r)
-        for r in indices.frequency_indices(systems, params_unscaled=base, stick=stick)
+        for r in indices.frequency_indices(
+            systems, params_unscaled=base, stick=stick, accelerate=accelerate
+        )
     ]
 
 

@@ -245,6 +245,7 @@ def chapter6_problem(
     stick: str = "thesis",
     model: str = "listing",
     physical: PhysicalParams | None = None,
+    accelerate: bool = False,
     **options: Any,
 ) -> DesignProblem:
     """Chapter 6's problem of a domain: U_f (eq. 6.1) or U_t (eq. 6.3) over the factors.
@@ -264,6 +265,10 @@ def chapter6_problem(
         ride-height constraints :data:`RIDE_HEIGHT_MARGINS` beside the thesis's.
     physical : PhysicalParams, optional
         Parameters of the physical model (default: the bundled ones).
+    accelerate : bool
+        U_f's steady states with the opt-in acceleration (``accelerate`` of
+        :mod:`suspension_lib.model.harmonic`; listing model, frequency domain only). Off
+        (default): the thesis's period-by-period settling, what the book uses.
     **options
         Further :class:`DesignProblem` fields (``on_evaluate``).
 
@@ -283,6 +288,10 @@ def chapter6_problem(
     except ValueError as exc:
         raise ParameterError(str(exc)) from None
     fn = CHAPTER6_OBJECTIVES[domain]
+    if accelerate and (model != "listing" or domain != "frequency"):
+        raise ParameterError(
+            "accelerate: the steady-state acceleration is for U_f of the listing model"
+        )
     if model != "listing":
         check_system(base)
         options.pop("batch_objective_fn", None)
@@ -292,13 +301,16 @@ def chapter6_problem(
             objective = functools.partial(fn, model=model, physical=physical)
         margins = CHAPTER6_MARGINS[domain] + RIDE_HEIGHT_MARGINS[domain]
         return DesignProblem(base, objective, variables, margins=margins, v0_floor=True, **options)
+    fast = {"accelerate": True} if accelerate else {}
     if "base" in inspect.signature(fn).parameters:  # U_f: f1 from the unscaled set
-        objective = functools.partial(fn, base=base, stick=stick)
+        objective = functools.partial(fn, base=base, stick=stick, **fast)
     else:
         objective = functools.partial(fn, stick=stick)
     batch = CHAPTER6_BATCH_OBJECTIVES.get(domain)
     if batch is not None:
-        options.setdefault("batch_objective_fn", functools.partial(batch, base=base, stick=stick))
+        options.setdefault(
+            "batch_objective_fn", functools.partial(batch, base=base, stick=stick, **fast)
+        )
     return DesignProblem(
         base, objective, variables, margins=CHAPTER6_MARGINS[domain], v0_floor=True, **options
     )

@@ -128,6 +128,12 @@ EXTRAPOLATION_MAX_JUMP: float = 100.0
 #: |det [Δ0 Δ1]| below this fraction of |Δ0||Δ1|: the differences are parallel, the scalar
 #: (Aitken) extrapolation is used.
 EXTRAPOLATION_PARALLEL: float = 1e-6
+#: With ``accelerate``, a case stops early, not converged, when this many secant estimates
+#: in a row (one per period) predict that the period map will not contract to the tolerance
+#: within the periods left: spectral radius ρ ≥ 1 (an undamped design: the forced period map
+#: of a conservative system preserves area, det J = 1), or ``ln(tol/err)/ln ρ`` more periods
+#: than ``max_periods`` allows. Such a case would reach ``max_periods`` unconverged anyway.
+GIVE_UP_ESTIMATES: int = 8
 #: Slack when counting the steps of a step response, ``ceil(t_max/h - slack)``: a t_max that
 #: is a whole number of steps up to rounding (0.3/0.001 = 300.00000000000006) gives that
 #: number, not one more.
@@ -587,9 +593,10 @@ def _period_map_fixed_point(hz, hv):
     ``x* = x3 + (I − J)^{-1} J Δ2``. When Δ0 and Δ1 are parallel (one real mode left) the
     scalar ratio λ = Δ1·Δ2/Δ1·Δ1 gives ``x* = x3 + λ/(1 − λ) Δ2`` (Aitken's Δ²).
 
-    Returns (ok, z*/Y, ż*/(Yω)); ``ok`` is false when the estimate is not contracting
-    (spectral radius of J ≥ :data:`EXTRAPOLATION_MAX_RADIUS`) or the jump exceeds
-    :data:`EXTRAPOLATION_MAX_JUMP` (both in units of Y and Yω).
+    Returns (ok, z*/Y, ż*/(Yω), ρ); ``ok`` is false when the estimate is not contracting
+    (spectral radius ρ of J ≥ :data:`EXTRAPOLATION_MAX_RADIUS`) or the jump exceeds
+    :data:`EXTRAPOLATION_MAX_JUMP` (both in units of Y and Yω); ρ is ``inf`` when the
+    differences vanish (no estimate).
     """
     a0 = hz[1] - hz[0]
     b0 = hv[1] - hv[0]
@@ -620,7 +627,7 @@ def _period_map_fixed_point(hz, hv):
         else:
             rho = math.sqrt(abs(dt))
         if rho >= EXTRAPOLATION_MAX_RADIUS:
-            return False, 0.0, 0.0
+            return False, 0.0, 0.0, rho
         # y = J Δ2, then solve (I − J) w = y.
         y0 = j00 * a2 + j01 * b2
         y1 = j10 * a2 + j11 * b2
@@ -633,15 +640,27 @@ def _period_map_fixed_point(hz, hv):
         w1 = (m00 * y1 - m10 * y0) / dm
     else:
         if n1 == 0.0:
-            return False, 0.0, 0.0
+            return False, 0.0, 0.0, np.inf
         lam = (a1 * a2 + b1 * b2) / (n1 * n1)
-        if abs(lam) >= EXTRAPOLATION_MAX_RADIUS:
-            return False, 0.0, 0.0
+        rho = abs(lam)
+        if rho >= EXTRAPOLATION_MAX_RADIUS:
+            return False, 0.0, 0.0, rho
         w0 = lam / (1.0 - lam) * a2
         w1 = lam / (1.0 - lam) * b2
     if not (math.hypot(w0, w1) <= EXTRAPOLATION_MAX_JUMP):
-        return False, 0.0, 0.0
-    return True, hz[3] + w0, hv[3] + w1
+        return False, 0.0, 0.0, rho
+    return True, hz[3] + w0, hv[3] + w1, rho
+
+
+@njit
+def _periods_to_contract(rho, err, tolerance):
+    """Periods a map contracting at rate ρ needs to bring the change ``err`` below
+    ``tolerance``, ``ln(tol/err)/ln ρ`` (``inf`` for ρ ≥ 1 or no estimate)."""
+    if not rho < 1.0 or err <= tolerance:
+        return np.inf if not rho < 1.0 else 0.0
+    if rho <= 0.0:
+        return 1.0
+    return math.log(tolerance / err) / math.log(rho)
 
 
 @njit_cached()
@@ -684,8 +703,12 @@ def harmonic_case(
         the tolerance and the last four period starts slipped in one regime, the state
         jumps to the fixed point of the period map extrapolated from them
         (:func:`_period_map_fixed_point`), then the periods go on under the same
-        steady-state rule (the result is still a trajectory that met it). Off: the
-        listing's period-by-period settling, bit for bit.
+        steady-state rule (the result is still a trajectory that met it). A case whose
+        estimates predict, :data:`GIVE_UP_ESTIMATES` periods in a row, that it cannot
+        meet the rule within ``max_periods`` (:func:`_periods_to_contract`; an undamped
+        design) stops there, not converged, with that period's values, as it would have
+        ended at ``max_periods``. Off: the listing's period-by-period settling, bit for
+        bit.
 
     Returns
     -------
@@ -734,6 +757,7 @@ def harmonic_case(
     hz = np.empty(4)  # period starts for the extrapolation, z/Y and ż/(Yω)
     hv = np.empty(4)
     nh = 0
+    hopeless = 0  # consecutive estimates that predict no convergence within max_periods
     count = 0
     converged = False
     done = 0
@@ -751,7 +775,11 @@ def harmonic_case(
         slipped_any = False
         t0 = k * period
         # Only a period that can be the last one needs its extrema.
-        track = (count + 1 >= consecutive and k + 1 >= min_periods) or k == max_periods - 1
+        track = (
+            (count + 1 >= consecutive and k + 1 >= min_periods)
+            or k == max_periods - 1
+            or hopeless >= GIVE_UP_ESTIMATES - 1
+        )
         for i in range(steps):
             if record:
                 rec[REC_T, i] = t0 + i * h
@@ -797,6 +825,7 @@ def harmonic_case(
         if accelerate:
             if stuck or stuck_start or not math.isfinite(err):
                 nh = 0
+                hopeless = 0
             else:
                 if nh == 0:
                     hz[0] = z_start / amp
@@ -810,7 +839,16 @@ def harmonic_case(
                     zs = 0.0
                     vs = 0.0
                     if count == 0:
-                        ok, zs, vs = _period_map_fixed_point(hz, hv)
+                        ok, zs, vs, rho = _period_map_fixed_point(hz, hv)
+                        left = max_periods - done
+                        if not ok and _periods_to_contract(rho, err, tolerance) > left:
+                            hopeless += 1
+                        else:
+                            hopeless = 0
+                    else:
+                        hopeless = 0
+                    if hopeless >= GIVE_UP_ESTIMATES:
+                        break
                     if ok:
                         z = zs * amp
                         zd = vs * vscale
