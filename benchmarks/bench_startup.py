@@ -7,7 +7,8 @@ time of, in the same run and alternating:
 * ``python -c "import suspension_lib.cli.main"`` (the parser and what it imports),
 * ``suspension params list`` (a command without physics),
 * ``suspension simulate steady-state optf --amplitude-mm 12.7 --frequency-hz 1.5 --json``
-  (one point, with the compiled engine loaded from a warm numba cache).
+  (one point, with the compiled engine loaded from a warm numba cache),
+* the same point as the command ran before issue #15's start-up work (the baseline).
 
 Medians of ``--repeats`` runs; the steady-state point is run once before timing so the cache
 is warm. The issue's goal is a steady-state point in ≤ 0.6 s of process time.
@@ -45,14 +46,28 @@ CASES: dict[str, list[str]] = {
         "--json",
     ],
 }
+# The same point as the command ran before issue #15's start-up work: NumPy (with OpenBLAS's
+# threads) and numba imported the usual way first, so the command's lean import is skipped,
+# and main() returned without freezing the garbage collector before exit.
+CASES["steady-state, numba imported as usual"] = [
+    "-c",
+    "import numba, sys; from suspension_lib.cli.main import main; "
+    "sys.exit(main(" + repr(CASES["suspension simulate steady-state"][2:]) + "))",
+]
 GOAL_S = 0.6
+
+
+# An installed package has its bytecode cached (pip compiles it; an editable checkout writes it
+# on first import). Some sandboxes set PYTHONDONTWRITEBYTECODE, which would make every child
+# recompile the package's sources (about 0.15 s); the children run without it.
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 
 
 def _time(args: list[str]) -> tuple[float, float]:
     """(process CPU seconds, wall seconds) of one child run."""
     start = time.perf_counter()
     proc = subprocess.Popen(
-        [sys.executable, *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+        [sys.executable, *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV
     )
     _, status, usage = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - start
@@ -66,7 +81,7 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
-    _time(CASES["suspension simulate steady-state"])  # warm the numba cache
+    _time(CASES["suspension simulate steady-state"])  # warm the numba and bytecode caches
     samples: dict[str, list[tuple[float, float]]] = {name: [] for name in CASES}
     for _ in range(args.repeats):
         for name, argv in CASES.items():
@@ -77,7 +92,7 @@ def main() -> int:
         cpu = statistics.median(c for c, _ in runs)
         wall = statistics.median(w for _, w in runs)
         rows.append({"case": name, "cpu_s": cpu, "wall_s": wall, "cpu_over_python": cpu / floor})
-        print(f"{name:<34} cpu {cpu:6.3f} s  wall {wall:6.3f} s  ({cpu / floor:5.1f}× python)")
+        print(f"{name:<38} cpu {cpu:6.3f} s  wall {wall:6.3f} s  ({cpu / floor:5.1f}× python)")
     point = next(r for r in rows if r["case"] == "suspension simulate steady-state")
     verdict = "met" if point["cpu_s"] <= GOAL_S else "missed"
     print(f"goal: steady-state point ≤ {GOAL_S} s of process time: {verdict}")

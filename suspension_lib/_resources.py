@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 from importlib.resources import files
 from pathlib import Path
+from typing import Any
 
 DATA_DIR_ENV = "SUSPENSION_DATA_DIR"
 """Environment variable that replaces the bundled ``data/`` folder (tests, forks)."""
@@ -126,3 +127,20 @@ def benchmark_results_dir() -> Path | None:
     """
     root = checkout_root()
     return None if root is None else root / "benchmarks" / "results"
+
+
+def load_yaml(stream: Any) -> Any:
+    """``yaml.safe_load`` with libyaml's parser when PyYAML has it (``CSafeLoader``).
+
+    The same document: only the parser is C (the constructor and the resolver of the plain
+    and the C safe loader are the same Python classes), about 10x faster on the bundled
+    sets, which every command reads at start-up.
+
+    Examples
+    --------
+    >>> load_yaml("a: 1.5\\nb: [1, x]")
+    {'a': 1.5, 'b': [1, 'x']}
+    """
+    import yaml
+
+    return yaml.load(stream, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))

@@ -1,5 +1,5 @@
 """``python -m suspension_lib.cli``."""
 
-from suspension_lib.cli.main import main
+from suspension_lib.cli.main import console_main
 
-raise SystemExit(main())
+console_main()

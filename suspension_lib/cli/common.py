@@ -74,7 +74,7 @@ def add_set_arguments(p: argparse.ArgumentParser, name_help: str = "bundled set 
 
 def add_model_argument(p: argparse.ArgumentParser, choices: Sequence[str] | None = None) -> None:
     """``--model listing|physical|physical-2dof`` (default the listing's model)."""
-    from suspension_lib.model.physical import MODELS
+    from suspension_lib.model import MODELS
 
     p.add_argument(
         "--model",

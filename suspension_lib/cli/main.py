@@ -7,6 +7,7 @@ line on standard error and exits with status 2, with no traceback and nothing wr
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 import warnings
@@ -55,6 +56,55 @@ def _register_more(sub: Any) -> None:
     damper_commands.add_parser(sub)
 
 
+ENGINE_COMMANDS: frozenset[str] = frozenset(
+    {"simulate", "optimize", "sweep", "stochastic", "damper"}
+)
+"""The commands that load the compiled engine (numba)."""
+
+#: Modules numba probes for while it is imported and initialized and the command never uses:
+#: SciPy's BLAS (``numba.np.arraymath``, loaded with numba's CPU target, imports
+#: ``scipy.linalg.cython_blas`` to pick the BLAS inner product of ``np.correlate``/
+#: ``np.convolve`` in compiled code, which the engine has none of; SciPy then pulls in
+#: numpy.f2py, unittest and charset_normalizer) and coverage.py (``numba.misc.
+#: coverage_support``, for line reports under a running coverage).
+NUMBA_PROBES: tuple[str, ...] = ("scipy", "coverage")
+
+
+def _import_numba_lean() -> None:
+    """Import numba and initialize its CPU target with :data:`NUMBA_PROBES` hidden
+    (start-up, issue #15).
+
+    A hidden module is ``None`` in ``sys.modules`` while numba is imported and its target
+    context loads its registries (what the first call of a compiled function does anyway),
+    so its probe fails as if the package were not installed; afterwards the entry is
+    removed, and later imports (chapter 7's SciPy) work as usual. numba's scan of the
+    installed packages for third-party ``numba_extensions`` entry points (importlib.metadata,
+    which the command never needs) is marked done. Only the command line does this; the
+    library imports numba normally. The cyclic garbage collector is paused meanwhile: the
+    objects numba creates live as long as the process, and collecting while they are made
+    only traverses them again and again.
+    """
+    if "numba" in sys.modules:
+        return
+    hidden = [name for name in NUMBA_PROBES if name not in sys.modules]
+    for name in hidden:
+        sys.modules[name] = None  # type: ignore[assignment]
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        from numba.core import entrypoints
+        from numba.core.registry import cpu_target
+
+        entrypoints._already_initialized = True
+        cpu_target.target_context.refresh()
+    finally:
+        for name in hidden:
+            if sys.modules.get(name, 0) is None:
+                del sys.modules[name]
+        if collecting:
+            gc.enable()
+
+
 def _if_loaded(module: str, name: str) -> tuple[type[BaseException], ...]:
     """The exception class ``module.name`` if that module is loaded, else nothing.
 
@@ -73,6 +123,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
+        if args.command in ENGINE_COMMANDS:
+            _import_numba_lean()
         return int(args.func(args) or 0)
     except (
         UsageError,
@@ -106,5 +158,19 @@ def _one_line(exc: BaseException) -> str:
     return text or type(exc).__name__
 
 
+def console_main() -> None:
+    """The ``suspension`` console script: :func:`main`, then exit with its status.
+
+    Before the interpreter exits, the objects still alive are frozen out of the cyclic garbage
+    collector (:func:`gc.freeze`): its collections at exit would otherwise traverse numba's
+    compiled-code objects, about 0.25 s of process time after a one-point ``simulate``
+    (issue #15). Nothing else changes: output is flushed and ``atexit`` handlers run as usual.
+    Tests call :func:`main`, which freezes nothing.
+    """
+    status = main()
+    gc.freeze()
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console_main()

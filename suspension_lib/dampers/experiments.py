@@ -38,6 +38,7 @@ import yaml
 from scipy.optimize import least_squares
 
 from suspension_lib import thesis
+from suspension_lib._resources import load_yaml
 from suspension_lib.dampers import calibrate, physical
 from suspension_lib.dampers.fork import ForkDamperParams
 from suspension_lib.dampers.rig import stroke_fork, stroke_shock, thesis_half_stroke_m
@@ -89,9 +90,7 @@ def load_split() -> dict[str, Any]:
     >>> load_split()["tables"]["3.1"]["held_out_rows"]
     [2, 7]
     """
-    return yaml.safe_load(
-        (dampers_dir() / "experiments" / "holdout.yaml").read_text(encoding="utf-8")
-    )
+    return load_yaml((dampers_dir() / "experiments" / "holdout.yaml").read_text(encoding="utf-8"))
 
 
 def split_rows(table_id: str) -> tuple[tuple[Any, ...], tuple[Any, ...]]:

@@ -32,6 +32,7 @@ import yaml
 
 from suspension_lib import params as system_params
 from suspension_lib import thesis
+from suspension_lib._resources import load_yaml
 from suspension_lib.dampers.experiments import (
     ExperimentFit,
     calibrate_fork,
@@ -276,7 +277,7 @@ def load_rig_setting(path: str | Path | None = None) -> RigSetting:
     28.8
     """
     p = Path(path) if path is not None else dampers_dir() / _RIG_FILE
-    return RigSetting(**yaml.safe_load(p.read_text(encoding="utf-8"))["values"])
+    return RigSetting(**load_yaml(p.read_text(encoding="utf-8"))["values"])
 
 
 def rig_comparison(

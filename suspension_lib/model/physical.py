@@ -51,9 +51,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-import yaml
 
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
+from suspension_lib.model import MODELS
 from suspension_lib.model.forces import (
     N_Q,
     Q_BETA,
@@ -67,9 +67,6 @@ from suspension_lib.model.forces import (
     stop_force,
 )
 from suspension_lib.params import SystemParams
-
-MODELS: tuple[str, ...] = ("listing", "physical", "physical-2dof")
-"""The models: the listing's (default), the physical one mass, the physical two masses."""
 
 #: Files of ``data/physical/`` whose parameters make up :class:`PhysicalParams`.
 PHYSICAL_FILES: tuple[str, ...] = ("stops", "front_wheel_1980s")
@@ -132,7 +129,7 @@ def _load_parameters(names: Sequence[str]) -> tuple[dict[str, float], dict[str, 
     sources: dict[str, str] = {}
     for name in names:
         path = data_dir() / "physical" / f"{name}.yaml"
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        doc = load_yaml(path.read_text(encoding="utf-8"))
         for key, entry in doc["parameters"].items():
             values[key] = float(entry["value"])
             sources[key] = " ".join(str(entry.get("source", "")).split())

@@ -16,7 +16,7 @@ from typing import Any, ClassVar, Self
 
 import yaml
 
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.params._input import read_text_file
 from suspension_lib.params.sets import (
     PROVENANCE_KINDS,
@@ -255,7 +255,7 @@ def load_damper_set(name_or_path: str | Path, cls: type) -> DamperParameterSet:
     """
     path = resolve_damper_path(name_or_path)
     try:
-        document = yaml.safe_load(read_text_file(path))
+        document = load_yaml(read_text_file(path))
     except yaml.YAMLError as exc:
         raise ParameterError(f"{path.name}: not valid YAML ({str(exc).splitlines()[0]})") from None
     if not isinstance(document, Mapping) or not isinstance(document.get("parameters"), Mapping):

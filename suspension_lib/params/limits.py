@@ -29,9 +29,7 @@ import math
 from functools import cache
 from typing import Any
 
-import yaml
-
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.params._input import ParameterError
 from suspension_lib.params.sets import SYSTEM_KEYS, SystemParams
 
@@ -61,7 +59,7 @@ def plausible_ranges() -> dict[str, dict[str, Any]]:
     >>> plausible_ranges()["max_travel_m"]["range"]
     (0.03, 0.5)
     """
-    doc = yaml.safe_load((data_dir() / "limits" / "plausible_ranges.yaml").read_text("utf-8"))
+    doc = load_yaml((data_dir() / "limits" / "plausible_ranges.yaml").read_text("utf-8"))
     sources = doc.get("sources", {})
     out: dict[str, dict[str, Any]] = {}
     for key, entry in doc["ranges"].items():

@@ -41,7 +41,7 @@ import numpy as np
 import yaml
 
 from suspension_lib import units
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.params._input import ParameterError, read_text_file
 
 PROVENANCE_KINDS = ("listing", "table", "text", "derived", "assumed", "calibrated", "user")
@@ -474,7 +474,7 @@ class ParameterSet:
         """
         path = resolve_set_path(name_or_path)
         try:
-            document = yaml.safe_load(read_text_file(path))
+            document = load_yaml(read_text_file(path))
         except yaml.YAMLError as exc:
             first = str(exc).splitlines()[0]
             raise ParameterError(f"{path.name}: not valid YAML ({first})") from None

@@ -12,17 +12,16 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
-import yaml
 
 from suspension_lib import units
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.params import SystemParams
 
 
 @lru_cache(maxsize=4)
 def _load(path: str) -> dict[str, Any]:
     with open(path, encoding="utf-8") as fh:
-        return yaml.safe_load(fh)
+        return load_yaml(fh)
 
 
 def load_listing_procedure() -> dict[str, Any]:

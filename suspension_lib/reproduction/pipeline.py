@@ -21,7 +21,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from suspension_lib._resources import book_dir, checkout_root, require_checkout
+from suspension_lib._resources import book_dir, checkout_root, load_yaml, require_checkout
 from suspension_lib.params._input import unwritable_folder
 from suspension_lib.reproduction import chapters as chapters_mod
 from suspension_lib.reproduction.chapters import Chapter, notebook_parameters, source_digest
@@ -129,7 +129,7 @@ def coerce_parameters(chapter: Chapter, raw: Mapping[str, str]) -> dict[str, Any
             parsed[key] = text
             continue
         try:
-            value = _numbers(yaml.safe_load(text))
+            value = _numbers(load_yaml(text))
         except yaml.YAMLError:
             value = text
         if isinstance(default, int) and not isinstance(default, bool) and _number(value):

@@ -13,10 +13,9 @@ from functools import cache
 from typing import Any
 
 import pandas as pd
-import yaml
 
 from suspension_lib import params, thesis, units
-from suspension_lib._resources import data_dir
+from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.reproduction.scorecard import Claim
 
 
@@ -43,7 +42,7 @@ def _value(ref: Mapping[str, Any]) -> tuple[float, str]:
 
 
 def _rows() -> list[dict[str, Any]]:
-    doc = yaml.safe_load((data_dir() / "reconciliation.yaml").read_text(encoding="utf-8"))
+    doc = load_yaml((data_dir() / "reconciliation.yaml").read_text(encoding="utf-8"))
     return doc["rows"]
 
 
