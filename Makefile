@@ -25,17 +25,14 @@ html: install
 	$(BIN)/suspension book --no-execute
 
 ## The whole test suite: unit tests, the API's doctests, nbval over book/chapters, the built
-## book in Chromium.
-## Unit tests, doctests and nbval run on both cores (pytest-xdist; one group per test file, the
-## Dask files together: tests/conftest.py); NUMBA_NUM_THREADS=1 keeps each worker on one core.
-## A notebook's cells must stay on one worker (one kernel): nbval and doctests by file.
-XDIST := -n 2 --dist loadgroup
-XDIST_FILES := -n 2 --dist loadfile
+## book in Chromium, in one pytest run on both cores (pytest-xdist): the longest work units
+## first, a notebook's cells on one worker (one kernel), the Dask files together (conftest.py).
+## NUMBA_NUM_THREADS=1 keeps each worker on one core. Chapter results of nbval's kernels go to
+## _build/nbval-results (a unit test or doctest sets its own folder).
+XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: install
 	$(BIN)/suspension book --no-execute --quiet
-	NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) tests
-	NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST_FILES) --doctest-modules -p no:cacheprovider suspension_lib
-	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST_FILES) --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg -p no:cacheprovider book/chapters
+	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
 
 lint: install
 	$(BIN)/ruff check suspension_lib tests benchmarks studies

@@ -1,6 +1,12 @@
-"""Doctest set-up for ``python -m pytest --doctest-modules suspension_lib`` (``make test``).
+"""Set-up of ``make test``: one pytest run of the unit tests, the doctests and nbval.
 
-Only the package's modules are collected: the bundled notebooks and data are not Python
+Scheduling (issue #15): ``pytest -n 2 --dist loadgroup --no-loadscope-reorder`` runs the
+work units on two xdist workers, longest first (:data:`LONGEST_FIRST`), so that no long unit
+starts last while the other worker idles. A unit is one file (its module fixtures are built
+once; a notebook's cells share one kernel, in order), the Dask files together, or one test
+of :data:`ONE_UNIT_PER_TEST`.
+
+Doctests: only the package's modules are collected: the bundled notebooks and data are not Python
 sources, and ``cli/__main__.py`` would run the command line on import. Figures use the
 non-interactive Agg backend. Every doctest sees ``np`` (NumPy), runs in a temporary folder
 and writes chapter results there (never into ``book/``).
@@ -9,6 +15,7 @@ and writes chapter results there (never into ``book/``).
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -38,3 +45,58 @@ def _doctest_setup(request):
     yield
     if "matplotlib.pyplot" in sys.modules:
         sys.modules["matplotlib.pyplot"].close("all")
+
+
+#: Test files that start Dask clusters: they share one xdist worker, so two clusters never
+#: compete for the two cores at once (a worker missing its heartbeat under load fails a test).
+DASK_TEST_FILES = {"test_sweep", "test_sweep_trust"}
+
+#: Files whose tests are independent chapter runs: each test is a unit of its own.
+ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
+
+#: The longest work units, longest first, as measured on the 2-core machine with a warm numba
+#: cache (one worker's seconds, 2026-12-20): the three heavy chapters under nbval (ch6 100,
+#: ch8 80, ch7 58), the browser tests (37), the Dask group (30), the wheel (25), then the
+#: user-set chapter runs (ch7 27, ch8 24, ch6 18, ch3 14). A unit not named here follows them,
+#: in collection order. A wrong order costs time, never a result.
+LONGEST_FIRST = (
+    "ch6_optimization.ipynb",
+    "ch8_physical.ipynb",
+    "ch7_stochastic.ipynb",
+    "test_browser",
+    "dask",
+    "test_wheel",
+    "test_chapters_user_set[ch7]",
+    "test_chapters_user_set[ch8]",
+    "test_chapters_user_set[ch6]",
+    "test_chapters_user_set[ch3]",
+)
+
+
+def _unit(item: pytest.Item) -> str:
+    """The xdist group (work unit) of a collected item."""
+    path = Path(item.path)
+    if path.suffix == ".ipynb":
+        return path.name
+    if path.stem in DASK_TEST_FILES:
+        return "dask"
+    if path.stem in ONE_UNIT_PER_TEST:
+        callspec = getattr(item, "callspec", None)
+        return f"{path.stem}[{callspec.id}]" if callspec is not None else item.name
+    if path.name.startswith("test_"):
+        return path.stem
+    return str(path.relative_to(Path(__file__).parent).with_suffix(""))
+
+
+def pytest_collection_modifyitems(config, items):
+    """One xdist group per work unit, the units of :data:`LONGEST_FIRST` moved to the front
+    (a stable sort: the items of a unit keep their order)."""
+    rank = {unit: k for k, unit in enumerate(LONGEST_FIRST)}
+    units = {}
+    for item in items:
+        marker = item.get_closest_marker("xdist_group")
+        unit = marker.args[0] if marker is not None and marker.args else _unit(item)
+        if marker is None:
+            item.add_marker(pytest.mark.xdist_group(unit))
+        units[item.nodeid] = unit
+    items.sort(key=lambda item: rank.get(units[item.nodeid], len(rank)))

@@ -21,8 +21,6 @@ from suspension_lib.cli.main import main
 from suspension_lib.reproduction import chapters, pipeline
 from suspension_lib.reproduction.scorecard import RESULTS_DIR_ENV
 
-pytestmark = pytest.mark.xdist_group("chapters_user_set")
-
 
 def strict_json(text: str) -> dict:
     def refuse(token: str) -> float:
@@ -100,6 +98,8 @@ def _parameters(key: str, sets: dict[str, Path]) -> dict[str, str]:
             "de_maxiter": "1",
             "de_popsize": "2",
             "landscape_n": "3",
+            "perturbed_n": "{'frequency': 1, 'time': 1}",
+            "perturbed_max_nfev": "{'frequency': 20, 'time': 20}",
         },
         "ch7": {
             "param_set": str(sets["stochastic"]),
@@ -117,7 +117,7 @@ def _parameters(key: str, sets: dict[str, Path]) -> dict[str, str]:
             "max_nfev": "10",
             "de_maxiter": "1",
             "de_popsize": "2",
-            "robustness_seeds": "[0, 1]",
+            "robustness_seeds": "[0]",
             "robustness_max_nfev": "5",
         },
     }[key]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -83,7 +84,33 @@ def test_steady_state_from_outside_the_repository(installed, tmp_path):
     assert 0.0 < out["transmissibility"] < 10.0
 
 
+def _cache_path(site: Path | None) -> Path:
+    """The numba cache folder of the engine's compiled functions, of the installed copy at
+    ``site`` or (None) of this checkout."""
+    code = "from suspension_lib.model._engine import harmonic_case as f; print(f._cache.cache_path)"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SUSPENSION_")}
+    if site is not None:
+        env["PYTHONPATH"] = str(site)
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=site or ROOT, env=env, capture_output=True, text=True, check=True,
+    )  # fmt: skip
+    return Path(done.stdout.strip())
+
+
 def test_run_a_chapter_from_outside_the_repository(installed, tmp_path):
+    """A whole chapter from the wheel. Its compiled functions are those of this checkout's
+    numba cache, copied into the installed copy's cache folder: numba keys a cached function
+    on the content of its source, the same in both, and compiling the engine from nothing
+    again would cost about 50 s (test_steady_state_from_outside_the_repository, before,
+    compiles the steady-state function in the installed copy itself)."""
+    ours, theirs = _cache_path(None), _cache_path(installed)
+    assert ours != theirs and theirs.is_relative_to(installed) or "NUMBA_CACHE_DIR" in os.environ
+    if ours.is_dir():
+        theirs.mkdir(parents=True, exist_ok=True)
+        for f in ours.iterdir():
+            if f.suffix in (".nbi", ".nbc") and not (theirs / f.name).exists():
+                shutil.copy2(f, theirs / f.name)
     out = tmp_path / "my-ch4"
     done = _run(installed, tmp_path, "run", "ch4", "--out", str(out), timeout=900)
     assert done.returncode == 0, done.stderr[-3000:]

@@ -365,8 +365,16 @@ def write_physical_set(fit: ExperimentFit, path: str | Path | None = None) -> Pa
     --------
     >>> import tempfile
     >>> from pathlib import Path
+    >>> from dataclasses import asdict
     >>> out = write_physical_set(calibrate_shock(), Path(tempfile.mkdtemp()) / "s.yaml")
-    >>> physical.PhysicalShockParams.from_yaml(out) == physical.PhysicalShockParams.load()
+    >>> new = asdict(physical.PhysicalShockParams.from_yaml(out))
+    >>> bundled = asdict(physical.PhysicalShockParams.load())
+
+    The bundled set again, to the 6 digits written; the seal friction sits on its bound 0
+    (a few 1e-12 N, whose digits depend on the machine's floating point), compared in N:
+
+    >>> all(math.isclose(new[k], bundled[k], rel_tol=1e-5, abs_tol=1e-6 if k.endswith("_N")
+    ...                  else 0.0) for k in new)
     True
     """
     name = _FORK_SET if fit.damper == "fork" else _SHOCK_SET
