@@ -56,20 +56,20 @@ ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
 
 #: The longest work units, longest first, as measured on the 2-core machine with a warm numba
 #: cache (one worker's seconds, 2026-12-20): the three heavy chapters under nbval (ch6 100,
-#: ch8 80, ch7 58), the browser tests (37), the Dask group (30), the wheel (25), then the
-#: user-set chapter runs (ch7 27, ch8 24, ch6 18, ch3 14). A unit not named here follows them,
-#: in collection order. A wrong order costs time, never a result.
+#: ch8 80, ch7 58), the Dask group (30), the user-set runs of ch7 (27) and ch8 (21), the
+#: wheel (25), the browser tests (14), the user-set runs of ch3 and ch6 (14, 13). A unit not
+#: named here follows them, in collection order. A wrong order costs time, never a result.
 LONGEST_FIRST = (
     "ch6_optimization.ipynb",
     "ch8_physical.ipynb",
     "ch7_stochastic.ipynb",
-    "test_browser",
     "dask",
-    "test_wheel",
     "test_chapters_user_set[ch7]",
+    "test_wheel",
     "test_chapters_user_set[ch8]",
-    "test_chapters_user_set[ch6]",
+    "test_browser",
     "test_chapters_user_set[ch3]",
+    "test_chapters_user_set[ch6]",
 )
 
 

@@ -287,15 +287,22 @@ return out;
 """
 
 
-def _table_rows(table) -> tuple[list[str], list[list[str]]]:
-    """(header cells, body rows as lists of cell texts) of a rendered table."""
-    from selenium.webdriver.common.by import By
+_TABLE_ROWS_JS = """
+const table = arguments[0];
+const text = (c) => c.innerText.trim();
+return [Array.from(table.querySelectorAll('thead th'), text),
+        Array.from(table.querySelectorAll('tbody tr'),
+                   (row) => Array.from(row.querySelectorAll('th, td'), text))];
+"""
 
-    header = [c.text.strip() for c in table.find_elements(By.CSS_SELECTOR, "thead th")]
-    rows = [
-        [c.text.strip() for c in row.find_elements(By.CSS_SELECTOR, "th, td")]
-        for row in table.find_elements(By.CSS_SELECTOR, "tbody tr")
-    ]
+
+def _table_rows(table) -> tuple[list[str], list[list[str]]]:
+    """(header cells, body rows as lists of cell texts) of a rendered table.
+
+    In one script (the rendered text of each cell, as selenium's ``.text``): a WebDriver call
+    per cell made the scorecard page alone take about 20 s.
+    """
+    header, rows = table.parent.execute_script(_TABLE_ROWS_JS, table)
     return header, rows
 
 
@@ -378,7 +385,8 @@ def test_index_and_api_pages(driver, server: str) -> None:
 
     url = f"{server}/book/api.html"
     _open(driver, url)
-    body = driver.find_element(By.TAG_NAME, "body").text
+    # The page's text in one call (selenium's .text walks every node of this long page).
+    body = driver.execute_script("return document.body.textContent")
     assert "suspension_lib.params" in body, f"{url}: does not document suspension_lib.params"
     severe = _severe(driver)
     assert not severe, f"{url}: console errors: {severe}"
