@@ -219,4 +219,7 @@ def test_optimize_cli_steady_state_option(capsys):
     assert listing["objective_initial"] == book.objective(np.ones(1))
     assert fast["objective_initial"] == pytest.approx(listing["objective_initial"], rel=1e-3)
     assert cli.main(["optimize", "time", "optf", "--steady-state", "accelerated"]) == 2
-    assert "only for U_f of the listing model" in capsys.readouterr().err
+    assert "only for U_f (frequency) of the listing and the physical" in capsys.readouterr().err
+    two = ["optimize", "frequency", "optf", "--model", "physical-2dof"]
+    assert cli.main([*two, "--steady-state", "accelerated", "--max-nfev", "2"]) == 2
+    assert "--steady-state accelerated: only for" in capsys.readouterr().err

@@ -142,7 +142,38 @@ def test_the_optimizer_problem_takes_the_acceleration_and_refuses_it_elsewhere(o
     assert fast.evaluate_many([x * 1.1])[0]["objective"] == pytest.approx(
         chapter6_problem(optf, "frequency").objective(x * 1.1), rel=1e-3
     )
-    with pytest.raises(ParameterError, match="listing model"):
+    with pytest.raises(ParameterError, match="one-mass physical model"):
         chapter6_problem(optf, "time", accelerate=True)
-    with pytest.raises(ParameterError, match="listing model"):
-        chapter6_problem(optf, "frequency", model="physical", accelerate=True)
+    with pytest.raises(ParameterError, match="one-mass physical model"):
+        chapter6_problem(optf, "frequency", model="physical-2dof", accelerate=True)
+    physical = chapter6_problem(optf, "frequency", model="physical")
+    fast = chapter6_problem(optf, "frequency", model="physical", accelerate=True)
+    assert fast.objective(x) == pytest.approx(physical.objective(x), rel=1e-3)
+
+
+def test_physical_model_accelerated_surface_agrees_with_a_tight_reference(optf):
+    """The one-mass physical model (gravity, sag, stops): the accelerated surface against a
+    tight reference (tolerance 1e-9, 20000 periods) within RTOL_VS_TIGHT, and against the
+    default settling within RTOL_VS_DEFAULT, in fewer periods."""
+    amps = indices.listing_amplitudes()[1][::5]
+    freqs = np.geomspace(0.5, 20.0, 9)
+    fast = harmonic.surface(optf, amps, freqs, model="physical", accelerate=True)
+    slow = harmonic.surface(optf, amps, freqs, model="physical")
+    tight = harmonic.surface(optf, amps, freqs, model="physical", tolerance=1e-9, max_periods=20000)
+    assert fast.converged.all() and tight.converged.all()
+    assert np.allclose(fast.transmissibility, tight.transmissibility, rtol=RTOL_VS_TIGHT)
+    assert np.allclose(fast.transmissibility, slow.transmissibility, rtol=RTOL_VS_DEFAULT)
+    assert fast.periods.mean() < 0.6 * slow.periods.mean()
+
+
+def test_physical_model_undamped_design_stops_early_and_two_masses_are_refused(optf):
+    from suspension_lib.model import _engine
+
+    p = _undamped(optf)
+    slow = harmonic.steady_state(p, 0.0127, 3.0, model="physical")
+    fast = harmonic.steady_state(p, 0.0127, 3.0, model="physical", accelerate=True)
+    assert not slow.converged and not fast.converged
+    # Measured: 14 periods (the listing's case: 12), against max_periods = 400.
+    assert fast.periods <= 2 * _engine.GIVE_UP_ESTIMATES < slow.periods == 400
+    with pytest.raises(ValueError, match="not physical-2dof"):
+        harmonic.steady_state(optf, 0.0127, 3.0, model="physical-2dof", accelerate=True)

@@ -16,12 +16,13 @@ result then carries the sag and the bottom-out margin at the optimum.
 engine call each: much faster, but a different path (see
 :mod:`suspension_lib.design.hooke_jeeves`); the default is the thesis's sequential polling.
 
-U_f of the listing model (``frequency``) takes its steady states with the engine's
-acceleration by default (``--steady-state accelerated``: extrapolation of the period map, and
-an early stop, not converged, of a case that cannot settle within the periods allowed, such
-as an undamped design; ``accelerate`` in :mod:`suspension_lib.model.harmonic`): about 10x
-faster than the thesis's period-by-period settling, which ``--steady-state listing`` keeps
-(what chapter 6 of the book uses). ``benchmarks/bench_optimize.py`` compares the two.
+U_f (``frequency``) of the listing and the one-mass physical model takes its steady states
+with the engine's acceleration by default (``--steady-state accelerated``: extrapolation of
+the period map, and an early stop, not converged, of a case that cannot settle within the
+periods allowed, such as an undamped design; ``accelerate`` in
+:mod:`suspension_lib.model.harmonic`): about 10x faster than the thesis's period-by-period
+settling, which ``--steady-state listing`` keeps (what chapter 6 of the book uses).
+``benchmarks/bench_optimize.py`` compares the two.
 
 The result carries warnings for an infeasible optimum (exit status 1) and for a degenerate one:
 a factor below :data:`DEGENERATE_LOW` or above :data:`DEGENERATE_HIGH` (the listing model has no
@@ -81,7 +82,7 @@ DEFAULT_VARS: tuple[str, ...] = ("k", "V0", "Fseal", "T", "Thyd")
 
 def cmd_optimize(args: argparse.Namespace) -> int:
     from suspension_lib.design.factors import FACTOR_ORDER, check_variables
-    from suspension_lib.design.problem import chapter6_problem
+    from suspension_lib.design.problem import ACCELERATED_MODELS, chapter6_problem
     from suspension_lib.design.search import optimize_design
 
     pset, warnings = load_set_checked(args.name, args.set)
@@ -99,9 +100,12 @@ def cmd_optimize(args: argparse.Namespace) -> int:
         _fail(f"--seed: must be >= 0 (got {args.seed})")
     if args.model != "listing" and args.poll == "batched":
         _fail("--poll batched: the physical models have no batched objective (use sequential)")
-    applies = args.model == "listing" and args.domain == "frequency"
+    applies = args.model in ACCELERATED_MODELS and args.domain == "frequency"
     if args.steady_state == "accelerated" and not applies:
-        _fail("--steady-state accelerated: only for U_f of the listing model (frequency)")
+        _fail(
+            "--steady-state accelerated: only for U_f (frequency) of the listing and the "
+            "physical model"
+        )
     steady = (args.steady_state or "accelerated") if applies else None
     try:
         problem = chapter6_problem(
@@ -192,8 +196,9 @@ def add_parser(sub: Any) -> None:
         "--steady-state",
         choices=("accelerated", "listing"),
         default=None,
-        help="U_f's steady states: accelerated (default for the listing model's U_f) or the "
-        "thesis's period-by-period settling (listing, what the book uses)",
+        help="U_f's steady states: accelerated (default for U_f of the listing and the "
+        "physical model) or the thesis's period-by-period settling (listing, what chapter 6 "
+        "uses)",
     )
     add_model_argument(p_opt)
     p_opt.set_defaults(func=cmd_optimize)

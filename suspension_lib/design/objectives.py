@@ -58,8 +58,8 @@ def frequency_objective(
         Parameters of the physical model (default: the bundled ones).
     accelerate : bool
         The steady states with the opt-in acceleration of
-        :mod:`suspension_lib.model.harmonic` (``accelerate``; listing model only); default
-        the thesis's period-by-period settling.
+        :mod:`suspension_lib.model.harmonic` (``accelerate``; the listing and the one-mass
+        physical model); default the thesis's period-by-period settling.
 
     Returns
     -------
@@ -80,9 +80,13 @@ def frequency_objective(
     """
     if physical_model.check_model(model) == "listing":
         return frequency_objectives([system], base=base, stick=stick, accelerate=accelerate)[0]
-    if accelerate:
-        raise ParameterError("accelerate: the steady-state acceleration is for the listing model")
-    r = indices.frequency_index(system, base, stick, model=model, physical=physical)
+    if accelerate and model == "physical-2dof":
+        raise ParameterError(
+            "accelerate: the steady-state acceleration is for the listing and the one-mass "
+            "physical model"
+        )
+    fast = {"accelerate": True} if accelerate else {}
+    r = indices.frequency_index(system, base, stick, model=model, physical=physical, **fast)
     return {
         **_frequency_parts(r),
         **frequency_objective_split(r),

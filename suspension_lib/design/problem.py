@@ -238,6 +238,11 @@ class DesignProblem:
         return all(g(np.asarray(x, float)) >= 0.0 for g in self.constraints())
 
 
+ACCELERATED_MODELS: tuple[str, ...] = ("listing", "physical")
+"""The models whose U_f can take accelerated steady states (not ``physical-2dof``: the
+extrapolation is of the one-mass period map)."""
+
+
 def chapter6_problem(
     base: SystemParams,
     domain: str,
@@ -267,8 +272,9 @@ def chapter6_problem(
         Parameters of the physical model (default: the bundled ones).
     accelerate : bool
         U_f's steady states with the opt-in acceleration (``accelerate`` of
-        :mod:`suspension_lib.model.harmonic`; listing model, frequency domain only). Off
-        (default): the thesis's period-by-period settling, what the book uses.
+        :mod:`suspension_lib.model.harmonic`; frequency domain, the models of
+        :data:`ACCELERATED_MODELS`). Off (default): the thesis's period-by-period settling,
+        what chapter 6 uses.
     **options
         Further :class:`DesignProblem` fields (``on_evaluate``).
 
@@ -288,15 +294,17 @@ def chapter6_problem(
     except ValueError as exc:
         raise ParameterError(str(exc)) from None
     fn = CHAPTER6_OBJECTIVES[domain]
-    if accelerate and (model != "listing" or domain != "frequency"):
+    if accelerate and (model not in ACCELERATED_MODELS or domain != "frequency"):
         raise ParameterError(
-            "accelerate: the steady-state acceleration is for U_f of the listing model"
+            "accelerate: the steady-state acceleration is for U_f of the listing and the "
+            "one-mass physical model"
         )
     if model != "listing":
         check_system(base)
         options.pop("batch_objective_fn", None)
         if "base" in inspect.signature(fn).parameters:
-            objective = functools.partial(fn, base=base, model=model, physical=physical)
+            fast = {"accelerate": True} if accelerate else {}
+            objective = functools.partial(fn, base=base, model=model, physical=physical, **fast)
         else:
             objective = functools.partial(fn, model=model, physical=physical)
         margins = CHAPTER6_MARGINS[domain] + RIDE_HEIGHT_MARGINS[domain]
@@ -317,6 +325,7 @@ def chapter6_problem(
 
 
 __all__ = [
+    "ACCELERATED_MODELS",
     "CHAPTER6_MARGINS",
     "BatchObjective",
     "DOMAINS",

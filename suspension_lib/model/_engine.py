@@ -134,6 +134,8 @@ EXTRAPOLATION_PARALLEL: float = 1e-6
 #: of a conservative system preserves area, det J = 1), or ``ln(tol/err)/ln ρ`` more periods
 #: than ``max_periods`` allows. Such a case would reach ``max_periods`` unconverged anyway.
 GIVE_UP_ESTIMATES: int = 8
+#: What :func:`_extrapolation_update` tells a harmonic case to do after a period.
+EXTRAPOLATE_NONE, EXTRAPOLATE_JUMP, EXTRAPOLATE_GIVE_UP = range(3)
 #: Slack when counting the steps of a step response, ``ceil(t_max/h - slack)``: a t_max that
 #: is a whole number of steps up to rounding (0.3/0.001 = 300.00000000000006) gives that
 #: number, not one more.
@@ -663,6 +665,51 @@ def _periods_to_contract(rho, err, tolerance):
     return math.log(tolerance / err) / math.log(rho)
 
 
+@njit(inline=INLINE)
+def _extrapolation_update(hz, hv, nh, hopeless, count, err, tolerance, left, z0, v0, z1, v1):
+    """The bookkeeping of ``accelerate`` after a period that slipped throughout (both cases).
+
+    ``hz``, ``hv`` hold the last ``nh`` period starts (z/Y, ż/(Yω)); the period went from
+    (z0, v0) to (z1, v1), scaled alike, with change ``err`` and ``count`` periods in a row
+    within ``tolerance``; ``left`` periods remain. With four starts and no period within the
+    tolerance yet, the period map's fixed point is estimated (:func:`_period_map_fixed_point`);
+    ``hopeless`` counts the estimates in a row that predict no convergence within ``left``
+    periods (:func:`_periods_to_contract`).
+
+    Returns (action, z*/Y, ż*/(Yω), nh, hopeless): :data:`EXTRAPOLATE_JUMP` to the fixed point,
+    :data:`EXTRAPOLATE_GIVE_UP` after :data:`GIVE_UP_ESTIMATES` hopeless estimates, or
+    :data:`EXTRAPOLATE_NONE` (the oldest start dropped when the estimate was not taken).
+    """
+    if nh == 0:
+        hz[0] = z0
+        hv[0] = v0
+        nh = 1
+    hz[nh] = z1
+    hv[nh] = v1
+    nh += 1
+    if nh < 4:
+        return EXTRAPOLATE_NONE, 0.0, 0.0, nh, hopeless
+    ok = False
+    zs = 0.0
+    vs = 0.0
+    if count == 0:
+        ok, zs, vs, rho = _period_map_fixed_point(hz, hv)
+        if not ok and _periods_to_contract(rho, err, tolerance) > left:
+            hopeless += 1
+        else:
+            hopeless = 0
+    else:
+        hopeless = 0
+    if hopeless >= GIVE_UP_ESTIMATES:
+        return EXTRAPOLATE_GIVE_UP, 0.0, 0.0, nh, hopeless
+    if ok:
+        return EXTRAPOLATE_JUMP, zs, vs, 0, hopeless
+    for j in range(3):
+        hz[j] = hz[j + 1]
+        hv[j] = hv[j + 1]
+    return EXTRAPOLATE_NONE, 0.0, 0.0, 3, hopeless
+
+
 @njit_cached()
 def harmonic_case(
     p,
@@ -827,43 +874,21 @@ def harmonic_case(
                 nh = 0
                 hopeless = 0
             else:
-                if nh == 0:
-                    hz[0] = z_start / amp
-                    hv[0] = zd_start / vscale
-                    nh = 1
-                hz[nh] = z / amp
-                hv[nh] = zd / vscale
-                nh += 1
-                if nh == 4:
-                    ok = False
-                    zs = 0.0
-                    vs = 0.0
-                    if count == 0:
-                        ok, zs, vs, rho = _period_map_fixed_point(hz, hv)
-                        left = max_periods - done
-                        if not ok and _periods_to_contract(rho, err, tolerance) > left:
-                            hopeless += 1
-                        else:
-                            hopeless = 0
-                    else:
-                        hopeless = 0
-                    if hopeless >= GIVE_UP_ESTIMATES:
-                        break
-                    if ok:
-                        z = zs * amp
-                        zd = vs * vscale
-                        stop = stop_engaged(p, z)
-                        if mode == MODE_KARNOPP:
-                            s = 1.0 if zd > 0.0 else -1.0
-                        a = _accel(p, mode, s, stop, z, zd, tab_ydd[0], tab_yd[0])
-                        evals += 1
-                        state = (z, zd, a, stop, stuck, s)
-                        nh = 0
-                    else:
-                        for j in range(3):
-                            hz[j] = hz[j + 1]
-                            hv[j] = hv[j + 1]
-                        nh = 3
+                action, zs, vs, nh, hopeless = _extrapolation_update(
+                    hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
+                    z_start / amp, zd_start / vscale, z / amp, zd / vscale,
+                )  # fmt: skip
+                if action == EXTRAPOLATE_GIVE_UP:
+                    break
+                if action == EXTRAPOLATE_JUMP:
+                    z = zs * amp
+                    zd = vs * vscale
+                    stop = stop_engaged(p, z)
+                    if mode == MODE_KARNOPP:
+                        s = 1.0 if zd > 0.0 else -1.0
+                    a = _accel(p, mode, s, stop, z, zd, tab_ydd[0], tab_yd[0])
+                    evals += 1
+                    state = (z, zd, a, stop, stuck, s)
     tr = max(abs(ext[0]), abs(ext[1])) / vscale
     rel = 0.5 * (ext[3] - ext[2])
     zabs = max(abs(ext[2]), abs(ext[3]))
@@ -1643,13 +1668,26 @@ def _phys_initial(p, q, exc, z, zd, u, ud, ydd):
 
 @njit_cached()
 def physical_harmonic_case(
-    p, q, z_s, u_s, amp, freq, steps, tolerance, min_periods, max_periods, consecutive
+    p,
+    q,
+    z_s,
+    u_s,
+    amp,
+    freq,
+    steps,
+    tolerance,
+    min_periods,
+    max_periods,
+    consecutive,
+    accelerate=False,
 ):
     """Steady-state response of the physical model to the road ``y = Y sin 2πft``.
 
     Starts at the static equilibrium (z = z_s, u = u_s) with the masses at rest while the
     road starts moving; steady state as :func:`harmonic_case` (on z, ż and, with two masses,
-    u, u̇, and the wheel's contact). Returns (TR, relative amplitude, z_min, z_max, stuck,
+    u, u̇, and the wheel's contact). ``accelerate`` as in :func:`harmonic_case` (one mass
+    only: the extrapolation is of the two-dimensional period map of z, ż; ignored with two
+    masses, which the caller refuses). Returns (TR, relative amplitude, z_min, z_max, stuck,
     periods, converged, evaluations, airborne fraction, smallest tyre force); TR =
     max|ẋ_s|/(Yω) over the last period, z absolute from full extension, the airborne
     fraction the part of the last period the wheel was off the ground and the smallest tyre
@@ -1682,6 +1720,11 @@ def physical_harmonic_case(
     done = 0
     slipped_any = True
     vscale = amp * omega
+    accelerate = accelerate and not two
+    hz = np.empty(4)  # period starts for the extrapolation, z/Y and ż/(Yω)
+    hv = np.empty(4)
+    nh = 0
+    hopeless = 0
     for k in range(max_periods):
         s0 = state
         ext[0] = np.inf
@@ -1692,7 +1735,11 @@ def physical_harmonic_case(
         ext[5] = np.inf
         slipped_any = False
         t0 = k * period
-        track = (count + 1 >= consecutive and k + 1 >= min_periods) or k == max_periods - 1
+        track = (
+            (count + 1 >= consecutive and k + 1 >= min_periods)
+            or k == max_periods - 1
+            or hopeless >= GIVE_UP_ESTIMATES - 1
+        )
         for i in range(steps):
             state, ev, sl = _phys_advance(
                 p, q, exc, t0 + i * h, h, state, tab[2 * i + 1], tab[2 * i + 2], ext, track, hc
@@ -1713,6 +1760,26 @@ def physical_harmonic_case(
         if count >= consecutive and done >= min_periods:
             converged = True
             break
+        if accelerate:
+            if state[7] or s0[7] or not math.isfinite(err):
+                nh = 0
+                hopeless = 0
+            else:
+                action, zs, vs, nh, hopeless = _extrapolation_update(
+                    hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
+                    s0[0] / amp, s0[1] / vscale, state[0] / amp, state[1] / vscale,
+                )  # fmt: skip
+                if action == EXTRAPOLATE_GIVE_UP:
+                    break
+                if action == EXTRAPOLATE_JUMP:
+                    # One mass: the wheel is the road (u = u̇ = 0), slipping along ż.
+                    z = zs * amp
+                    zd = vs * vscale
+                    stop = stop_engaged(p, z)
+                    sgn = 1.0 if zd > 0.0 else -1.0
+                    az, au = _phys_acc(p, q, sgn, stop, False, False, z, zd, 0.0, 0.0, tab[0])
+                    evals += 1
+                    state = (z, zd, 0.0, 0.0, az, au, stop, False, sgn, False)
     tr = max(abs(ext[0]), abs(ext[1])) / vscale
     rel = 0.5 * (ext[3] - ext[2])
     stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
@@ -1723,7 +1790,18 @@ def physical_harmonic_case(
 
 @njit_cached(parallel=True)
 def physical_harmonic_grid(
-    params, q, z_s, u_s, amps, freqs, steps, tolerance, min_periods, max_periods, consecutive
+    params,
+    q,
+    z_s,
+    u_s,
+    amps,
+    freqs,
+    steps,
+    tolerance,
+    min_periods,
+    max_periods,
+    consecutive,
+    accelerate=False,
 ):
     """:func:`physical_harmonic_case` over many cases in parallel (one ``q`` for all).
 
@@ -1745,6 +1823,7 @@ def physical_harmonic_grid(
             min_periods,
             max_periods,
             consecutive,
+            accelerate,
         )
         out[c, POUT_TR] = tr
         out[c, POUT_REL_AMP] = rel

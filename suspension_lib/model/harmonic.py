@@ -27,7 +27,8 @@ Numerical options (keyword arguments ``**numerics`` of the functions below; defa
     where a case settles slowly, jump to the fixed point of the period map extrapolated
     from the last four period starts (a secant/minimal-polynomial step on the Poincaré map,
     exact for a linear system; :func:`suspension_lib.model._engine._period_map_fixed_point`),
-    then go on under the same steady-state rule. Listing model only.
+    then go on under the same steady-state rule. The listing model and the one-mass
+    physical model (``physical``); refused for ``physical-2dof``.
 """
 
 from __future__ import annotations
@@ -371,18 +372,25 @@ class SurfaceResult:
         return ax
 
 
-_ENGINE_LOADED: list[bool] = []
+_ENGINE_LOADED: set[str] = set()
 
 
-def _load_engine() -> None:
-    """Load (or compile) the grid kernel once per process with an empty call, so ``seconds``
-    is engine time. Only the first call does it: an empty parallel launch costs 7-30 ms on a
+def _load_engine(q: np.ndarray | None = None) -> None:
+    """Load (or compile) a grid kernel once per process with an empty call, so ``seconds``
+    is engine time: the listing's, or with ``q`` (a physical parameter vector) the physical
+    model's. Only the first call does it: an empty parallel launch costs 7-30 ms on a
     loaded two-core machine, which a sequential optimizer would pay at every evaluation."""
-    if _ENGINE_LOADED:
+    kernel = "listing" if q is None else "physical"
+    if kernel in _ENGINE_LOADED:
         return
     empty = np.zeros(0)
-    engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False)
-    _ENGINE_LOADED.append(True)
+    if q is None:
+        engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False)
+    else:
+        engine.physical_harmonic_grid(
+            np.zeros((0, N_KEYS)), q, empty, empty, empty, empty, 1, 1.0, 1, 1, 1, False
+        )
+    _ENGINE_LOADED.add(kernel)
 
 
 def run_grid(
@@ -688,6 +696,11 @@ def physical_run_grid(
     check_system(params)
     phys = physical or load_physical()
     two = check_model(model) == "physical-2dof"
+    if two and num["accelerate"]:
+        raise ValueError(
+            "accelerate: the steady-state acceleration is for the listing and the one-mass "
+            "physical model (not physical-2dof)"
+        )
     q = physical_vector(phys, two_dof=two)
     amps = np.ascontiguousarray(amplitudes_m, dtype=np.float64).ravel()
     freqs = np.ascontiguousarray(frequencies_hz, dtype=np.float64).ravel()
@@ -698,10 +711,7 @@ def physical_run_grid(
     n = amps.size
     table = np.ascontiguousarray(np.broadcast_to(params.as_array(), (n, N_KEYS)))
     order = np.argsort(np.arange(n) % numba.get_num_threads(), kind="stable")
-    empty = np.zeros(0)
-    engine.physical_harmonic_grid(
-        np.zeros((0, N_KEYS)), q, empty, empty, empty, empty, 1, 1.0, 1, 1, 1
-    )
+    _load_engine(q)
     start = time.perf_counter()
     dealt = engine.physical_harmonic_grid(
         table[order],
@@ -715,6 +725,7 @@ def physical_run_grid(
         num["min_periods"],
         num["max_periods"],
         num["consecutive"],
+        num["accelerate"],
     )
     seconds = time.perf_counter() - start
     out = np.empty_like(dealt)

@@ -38,6 +38,17 @@ def main(argv: list[str]) -> None:
     for stick in ("thesis", "karnopp"):
         out, _ = harmonic.run_grid(optf, aa.ravel(), ff.ravel(), stick)
         res[f"surface_optf_{stick}"] = out
+        out, _ = harmonic.run_grid(optf, aa.ravel(), ff.ravel(), stick, accelerate=True)
+        res[f"surface_optf_{stick}_accelerated"] = out
+        # An undamped corner design (the accelerated run gives up early).
+        bare = optf.replace(
+            seal_friction_N=0.0,
+            laminar_damping_N_s_per_m=0.0,
+            quadratic_damping_compression_kg_per_m=0.0,
+            quadratic_damping_extension_kg_per_m=0.0,
+        )
+        out, _ = harmonic.run_grid(bare, aa.ravel(), ff.ravel(), stick, accelerate=True)
+        res[f"surface_bare_{stick}_accelerated"] = out
         # optt harmonic (hydraulic stop engaged at large amplitude)
         out, _ = harmonic.run_grid(optt, np.full(4, 0.06), np.array([1.0, 2.0, 3.0, 5.0]), stick)
         res[f"surface_optt_{stick}"] = out
@@ -72,6 +83,9 @@ def main(argv: list[str]) -> None:
             for k, val in vars(r).items():
                 if isinstance(val, (np.ndarray, float, int, bool)) and not isinstance(val, str):
                     res[f"ss_{amp}_{f}_{stick}_{k}"] = np.asarray(val)
+    for model in ("physical", "physical-2dof"):
+        out, _, _ = harmonic.physical_run_grid(optf, aa.ravel(), ff.ravel(), model)
+        res[f"surface_optf_{model}"] = out
     stoch = ParameterSet.load("stochastic").system
     spec = spectra.load("field")
     if spec is not None:
