@@ -1,25 +1,30 @@
-"""Benchmark of the engine's inlining: ``inline="always"`` against ``inline="never"``.
+"""Benchmark of the engine's inlining: compile time and run time of the two inline options.
 
-The force kernels (:mod:`suspension_lib.model.forces`) and the per-step advance of the
-harmonic runs are inlined at the numba IR level (``inline="always"``,
-:data:`suspension_lib.model._cache.INLINE`). This benchmark measures what that buys, on two
-workloads of the book:
+Numba inlines at its IR level the functions marked ``inline=INLINE``
+(:data:`suspension_lib.model._cache.INLINE`, environment variable
+``SUSPENSION_LIB_NUMBA_INLINE``): with ``always`` (the default) the force kernels
+(:mod:`suspension_lib.model.forces`) and the engine's step bodies are inlined into the hot
+loops of the entry points (the rare event branches call one compiled copy); with ``never``
+nothing is inlined at the IR level (LLVM may still inline).
+
+Workloads (engine time of one call each, ``thesis`` stick model where it applies):
 
 * the 16 × 40 TR surface of ``optf`` (the listing's 16 amplitudes × 40 frequencies
-  0.5 … 20 Hz, ``thesis`` stick model), the engine time of one :func:`run_grid` call;
-* the 26 velocity steps of ``optt`` (OPTT's velocity grid, ``thesis`` stick model), the
-  engine time of one :func:`velocity_steps` call.
+  0.5 … 20 Hz), listing and physical model;
+* the 26 velocity steps of ``optt`` (OPTT's velocity grid), listing and physical model.
 
-Each variant runs in its own child process (the inline option is fixed when the module is
-compiled: environment variable ``SUSPENSION_LIB_NUMBA_INLINE``; each variant has its own
-cache folder). The children alternate, ``--rounds`` times each, and every child times each
-workload ``--repeats`` times after a warm-up call (compilation or cache load, not timed);
-the medians pool all repeats of a variant. The children also return the results, which must
-be identical between the variants (inlining does not change the arithmetic).
+Each variant runs in its own child process with its own, initially empty, numba cache folder:
+the first child of a variant compiles (its warm-up is the **compile time** of the four
+workloads' entry points), the later ones load the cache. The children alternate, ``--rounds``
+times each; every child times each workload ``--repeats`` times after the warm-up; the
+medians pool all repeats of a variant. The results must be identical between the variants
+(inlining does not change the arithmetic).
 
 Usage::
 
     python benchmarks/bench_inline.py [--repeats 7] [--rounds 2] [--json PATH]
+
+``BENCH_INLINE_VARIANTS=always`` (comma-separated) runs only the named variants.
 """
 
 from __future__ import annotations
@@ -30,16 +35,18 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-VARIANTS = ("always", "never")
+VARIANTS = tuple(os.environ.get("BENCH_INLINE_VARIANTS", "always,never").split(","))
+WORKLOADS = ("surface", "steps", "physical_surface", "physical_steps")
 
 
 def child(repeats: int) -> dict:
-    """Time both workloads in this process (its inline option is already fixed)."""
+    """Time the workloads in this process (its inline option is already fixed)."""
     from suspension_lib.model import _cache, transient
     from suspension_lib.model import harmonic as frequency
     from suspension_lib.params import ParameterSet
@@ -48,33 +55,54 @@ def child(repeats: int) -> dict:
     optf = ParameterSet.load("optf").system
     optt = ParameterSet.load("optt").system
     _, y_grid = indices.listing_amplitudes()
-    aa, ff = np.meshgrid(y_grid, np.linspace(0.5, 20.0, 40), indexing="ij")
-    amps, freqs = aa.ravel(), ff.ravel()
+    freqs = np.linspace(0.5, 20.0, 40)
+    aa, ff = np.meshgrid(y_grid, freqs, indexing="ij")
+    amps = aa.ravel()
     velocities = listing.listing_velocities()
-    start = time.perf_counter()
-    out, _ = frequency.run_grid(optf, amps, freqs)  # warm-up: compile or load the cache
-    steps = transient.velocity_steps(optt, velocities)
-    warm = time.perf_counter() - start
-    surface_s, steps_s = [], []
+
+    def surface():
+        out, seconds = frequency.run_grid(optf, amps, ff.ravel())
+        return seconds, out[:, 0].tolist()
+
+    def steps():
+        res = transient.velocity_steps(optt, velocities)
+        return res.seconds, res.peak_force_N.tolist()
+
+    def physical_surface():
+        surf = frequency.surface(optf, y_grid, freqs, model="physical")
+        return surf.seconds, surf.transmissibility.ravel().tolist()
+
+    def physical_steps():
+        res = transient.velocity_steps(optt, velocities, model="physical")
+        return res.seconds, res.peak_force_N.tolist()
+
+    work = {
+        "surface": surface,
+        "steps": steps,
+        "physical_surface": physical_surface,
+        "physical_steps": physical_steps,
+    }
+    values, warm = {}, {}
+    for key, fn in work.items():  # warm-up: compile or load the cache
+        start = time.perf_counter()
+        values[key] = fn()[1]
+        warm[key] = time.perf_counter() - start
+    times: dict[str, list[float]] = {key: [] for key in work}
     for _ in range(repeats):
-        out, seconds = frequency.run_grid(optf, amps, freqs)
-        surface_s.append(seconds)
-        steps = transient.velocity_steps(optt, velocities)
-        steps_s.append(steps.seconds)
+        for key, fn in work.items():
+            times[key].append(fn()[0])
     return {
         "inline": _cache.INLINE,
         "warm_up_s": warm,
-        "surface_s": surface_s,
-        "steps_s": steps_s,
+        "times": times,
+        "values": values,
         "n_surface_cases": int(amps.size),
         "n_steps": int(velocities.size),
-        "tr": out[:, 0].tolist(),
-        "peak_force_N": steps.peak_force_N.tolist(),
     }
 
 
-def run_child(variant: str, repeats: int) -> dict:
-    env = {**os.environ, "SUSPENSION_LIB_NUMBA_INLINE": variant}
+def run_child(variant: str, repeats: int, cache_dir: str) -> dict:
+    env = {**os.environ, "SUSPENSION_LIB_NUMBA_INLINE": variant, "NUMBA_CACHE_DIR": cache_dir}
     proc = subprocess.run(
         [sys.executable, __file__, "--child", "--repeats", str(repeats)],
         env=env,
@@ -96,48 +124,60 @@ def main(argv: list[str] | None = None) -> dict | None:
         print(json.dumps(child(args.repeats)))
         return None
     runs: dict[str, list[dict]] = {v: [] for v in VARIANTS}
-    for _ in range(args.rounds):
-        for variant in VARIANTS:
-            runs[variant].append(run_child(variant, args.repeats))
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(args.rounds):
+            for variant in VARIANTS:
+                runs[variant].append(run_child(variant, args.repeats, f"{tmp}/{variant}"))
     ref = runs[VARIANTS[0]][0]
     identical = all(
-        r["tr"] == ref["tr"] and r["peak_force_N"] == ref["peak_force_N"]
+        np.array_equal(r["values"][key], ref["values"][key], equal_nan=True)
         for rs in runs.values()
         for r in rs
+        for key in WORKLOADS
     )
     rows = {}
     for variant, rs in runs.items():
         rows[variant] = {
-            "surface_median_s": statistics.median(t for r in rs for t in r["surface_s"]),
-            "steps_median_s": statistics.median(t for r in rs for t in r["steps_s"]),
-            "warm_up_s": [r["warm_up_s"] for r in rs],
-            "samples": sum(len(r["surface_s"]) for r in rs),
+            **{
+                f"{key}_median_s": statistics.median(t for r in rs for t in r["times"][key])
+                for key in WORKLOADS
+            },
+            "compile_s": sum(rs[0]["warm_up_s"].values()),
+            "compile_by_workload_s": rs[0]["warm_up_s"],
+            "cache_load_s": [sum(r["warm_up_s"].values()) for r in rs[1:]],
+            "samples": sum(len(r["times"]["surface"]) for r in rs),
         }
     result = {
         "workloads": {
-            "surface": f"optf TR surface {ref['n_surface_cases']} cases (16 x 40), thesis",
-            "steps": f"optt velocity steps, {ref['n_steps']} velocities, thesis",
+            "surface": f"optf TR surface {ref['n_surface_cases']} cases (16 x 40), listing",
+            "steps": f"optt velocity steps, {ref['n_steps']} velocities, listing",
+            "physical_surface": "the same surface, physical model",
+            "physical_steps": "the same velocity steps, physical model",
         },
         "repeats": args.repeats,
         "rounds": args.rounds,
         "cpu_count": os.cpu_count(),
         "variants": rows,
-        "ratio_never_over_always": {
-            key: rows["never"][f"{key}_median_s"] / rows["always"][f"{key}_median_s"]
-            for key in ("surface", "steps")
+        "ratio_over_always": {
+            variant: {
+                key: rows[variant][key] / rows["always"][key]
+                for key in [f"{w}_median_s" for w in WORKLOADS] + ["compile_s"]
+            }
+            for variant in VARIANTS[1:]
         },
         "results_identical": identical,
     }
     for variant, row in rows.items():
+        times = ", ".join(f"{key} {1e3 * row[f'{key}_median_s']:.2f} ms" for key in WORKLOADS)
+        parts = ", ".join(f"{k} {v:.1f}" for k, v in row["compile_by_workload_s"].items())
         print(
-            f"inline={variant:6s}: surface {1e3 * row['surface_median_s']:8.2f} ms, "
-            f"steps {1e3 * row['steps_median_s']:8.2f} ms (medians of {row['samples']})"
+            f"inline={variant:7s}: compile {row['compile_s']:.1f} s ({parts}); {times} "
+            f"(medians of {row['samples']})"
         )
-    ratio = result["ratio_never_over_always"]
-    print(
-        f"ratio never/always: surface {ratio['surface']:.3f}, steps {ratio['steps']:.3f}; "
-        f"results identical: {identical}"
-    )
+    for variant, ratio in result["ratio_over_always"].items():
+        text = ", ".join(f"{key.removesuffix('_median_s')} {r:.3f}" for key, r in ratio.items())
+        print(f"ratio {variant}/always: {text}")
+    print(f"results identical: {identical}")
     if args.json is not None:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(result, indent=2) + "\n")

@@ -1271,6 +1271,12 @@ def _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, ydd):
 
 
 @njit
+def _phys_acc_call(p, q, s, stop, stuck, air, z, zd, u, ud, ydd):
+    """:func:`_phys_acc` as a plain call (after the events of a segment: one compiled copy)."""
+    return _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, ydd)
+
+
+@njit
 def _phys_hold(p, q, z, u, ud, stop, air, ydd):
     """Seal force that keeps the fork stuck (ż = 0), N: ``m g − F_nf(z, 0) − m ẍ_u``."""
     m = p[I_MASS]
@@ -1321,27 +1327,42 @@ def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
                 sz += w * vv
                 sv += w * acc
         return zz, vv, 0.0, 0.0, acc, 0.0
-    k1z, k1v, k1u, k1w = zd, az, ud, au
-    if stuck:
-        k1z = 0.0
-    a2, b2 = _phys_acc(
-        p, q, s, stop, stuck, air, z + hh * k1z, zd + hh * k1v, u + hh * k1u, ud + hh * k1w, ydd_m
-    )
-    k2z, k2v, k2u, k2w = (0.0 if stuck else zd + hh * k1v), a2, ud + hh * k1w, b2
-    a3, b3 = _phys_acc(
-        p, q, s, stop, stuck, air, z + hh * k2z, zd + hh * k2v, u + hh * k2u, ud + hh * k2w, ydd_m
-    )
-    k3z, k3v, k3u, k3w = (0.0 if stuck else zd + hh * k2v), a3, ud + hh * k2w, b3
-    a4, b4 = _phys_acc(
-        p, q, s, stop, stuck, air, z + h * k3z, zd + h * k3v, u + h * k3u, ud + h * k3w, ydd_e
-    )
-    k4z, k4v, k4u, k4w = (0.0 if stuck else zd + h * k3v), a4, ud + h * k3w, b4
-    z1 = z + h / 6.0 * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
-    zd1 = 0.0 if stuck else zd + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-    u1 = u + h / 6.0 * (k1u + 2.0 * k2u + 2.0 * k3u + k4u)
-    ud1 = ud + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
-    az1, au1 = _phys_acc(p, q, s, stop, stuck, air, z1, zd1, u1, ud1, ydd_e)
-    return z1, zd1, u1, ud1, az1, au1
+    # Two masses: the same loop over the stages on (z, ż, u, u̇); stuck, z stays (k_z = 0)
+    # and ż ends at 0. The sums run in the order of the classical formula
+    # y + h/6·(k1 + 2 k2 + 2 k3 + k4), so the arithmetic is that of the unrolled stages.
+    kz = 0.0 if stuck else zd
+    kv = az
+    ku = ud
+    kw = au
+    sz, sv, su, sw = kz, kv, ku, kw
+    zz, vv, uu, ww = z, zd, u, ud
+    a = az
+    b = au
+    for st in range(4):
+        c = hh if st < 2 else h
+        bydd = ydd_m if st < 2 else ydd_e
+        if st < 3:
+            zz = z + c * kz
+            vv = zd + c * kv
+            uu = u + c * ku
+            ww = ud + c * kw
+        else:
+            zz = z + h / 6.0 * sz
+            vv = 0.0 if stuck else zd + h / 6.0 * sv
+            uu = u + h / 6.0 * su
+            ww = ud + h / 6.0 * sw
+        a, b = _phys_acc(p, q, s, stop, stuck, air, zz, vv, uu, ww, bydd)
+        if st < 3:
+            w = 2.0 if st < 2 else 1.0
+            kz = 0.0 if stuck else vv
+            kv = a
+            ku = ww
+            kw = b
+            sz += w * kz
+            sv += w * kv
+            su += w * ku
+            sw += w * kw
+    return zz, vv, uu, ww, a, b
 
 
 @njit(inline=INLINE)
@@ -1496,7 +1517,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
                         _tyre_track(q, ext, air, lt, u2, ud2)
                     u, ud = u2, ud2
                     air = not air
-                    az, au = _phys_acc(p, q, s, stop, True, air, z, 0.0, u, ud, be2)
+                    az, au = _phys_acc_call(p, q, s, stop, True, air, z, 0.0, u, ud, be2)
                     evals += 1
                     t = t + lt
                     full = False
@@ -1533,7 +1554,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             stuck = False
             slipped = True
             u, ud, zd = u1, ud1, 0.0
-            az, au = _phys_acc(p, q, s, stop, False, air, z, 0.0, u, ud, be2)
+            az, au = _phys_acc_call(p, q, s, stop, False, air, z, 0.0, u, ud, be2)
             evals += 1
             t = t + length
             full = False
@@ -1588,7 +1609,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             z = zc if stop else zc * (1.0 - STOP_EXIT_OFFSET)
         else:
             air = not air
-        az, au = _phys_acc(p, q, s, stop, stuck, air, z, zd, u, ud, be2)
+        az, au = _phys_acc_call(p, q, s, stop, stuck, air, z, zd, u, ud, be2)
         evals += 1
         t = te
         full = False
@@ -1643,6 +1664,12 @@ def _phys_advance(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc):
         evals += ev
         slipped = slipped or sl
     return st, evals, slipped
+
+
+@njit
+def _phys_advance_call(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc):
+    """:func:`_phys_advance` as a plain call (the stroke end's location: one compiled copy)."""
+    return _phys_advance(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc)
 
 
 @njit
@@ -1842,7 +1869,7 @@ def physical_harmonic_grid(
 def _phys_zd_above(length, args):
     """Whether ż is still > 0 after advancing the physical step by ``length``."""
     p, q, exc, t, state, ext, hc, counter = args
-    end, ev, _sl = _phys_advance(p, q, exc, t, length, state, 0.0, 0.0, ext, False, hc)
+    end, ev, _sl = _phys_advance_call(p, q, exc, t, length, state, 0.0, 0.0, ext, False, hc)
     counter[0] += ev
     return end[1] > 0.0 and not end[7]
 
@@ -1918,14 +1945,14 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
             peak = max(peak, abs(m * (g - state[4] - state[5])))
             continue
         length = _bisect_phys_stroke(0.0, h, (p, q, exc, t, start, ext, hc, counter))
-        end, ev, _sl = _phys_advance(p, q, exc, t, length, start, 0.0, 0.0, ext, False, hc)
+        end, ev, _sl = _phys_advance_call(p, q, exc, t, length, start, 0.0, 0.0, ext, False, hc)
         evals += ev
         if two and stop_at_stroke_end:
             # The run ends at the stroke's end: the wheel's time off the ground to there.
             part = np.empty(6)
             part[4] = 0.0
             part[5] = np.inf
-            _e, ev, _sl = _phys_advance(p, q, exc, t, length, start, 0.0, 0.0, part, True, hc)
+            _e, ev, _sl = _phys_advance_call(p, q, exc, t, length, start, 0.0, 0.0, part, True, hc)
             evals += ev
             ext[4] = air_before + part[4]
             ext[5] = min(tyre_before, part[5])

@@ -86,6 +86,13 @@ def main(argv: list[str]) -> None:
     for model in ("physical", "physical-2dof"):
         out, _, _ = harmonic.physical_run_grid(optf, aa.ravel(), ff.ravel(), model)
         res[f"surface_optf_{model}"] = out
+        r = transient.velocity_steps(optt, listing.listing_velocities(), model=model)
+        res[f"steps_optt_{model}_peak"] = r.peak_force_N
+        res[f"steps_optt_{model}_travel"] = r.max_travel_m
+        one = transient.velocity_step(optt, 3.0, model=model)
+        for k, val in vars(one).items():
+            if isinstance(val, (np.ndarray, float, int, bool)):
+                res[f"pstep_optt_{model}_{k}"] = np.asarray(val)
     stoch = ParameterSet.load("stochastic").system
     spec = spectra.load("field")
     if spec is not None:
