@@ -31,6 +31,8 @@ html: install
 ## _build/nbval-results (a unit test or doctest sets its own folder).
 XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: install
+	$(BIN)/python tests/support/precompile.py 0 2 & pid=$$!; \
+	$(BIN)/python tests/support/precompile.py 1 2 && wait $$pid
 	$(BIN)/suspension book --no-execute --quiet
 	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
 

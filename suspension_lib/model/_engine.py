@@ -49,13 +49,17 @@ The entry points (:func:`harmonic_case`, :func:`harmonic_grid`, :func:`step_case
 :func:`step_grid`) are cached on disk in a folder named after a digest of every source
 compiled into them (this file, forces.py, the parameter key order of params/sets.py; see
 :mod:`suspension_lib.model._cache`), so an edit of any of them recompiles and importing
-never deletes or writes a file. The force kernels and the per-step advance of the harmonic
-runs are inlined at the numba IR level (``inline="always"``): ``benchmarks/bench_inline.py``
-measured ``inline="never"`` (separately compiled calls) against it, both variants in the same
-run, medians of 21 repeats on 2 cores shared with other jobs (``benchmarks/results/inline.json``):
-the 16 × 40 optf TR surface takes 125 ms inlined against 276 ms not inlined (ratio 2.2), the
-26 velocity steps of optt 8.0 ms against 15.2 ms (ratio 1.9), with identical results. Over
-three such runs the ratios were 1.8-2.2 (surface) and 1.1-1.9 (steps): inlining is kept.
+never deletes or writes a file. The force kernels and the per-step advance are inlined at
+the numba IR level into the hot loop of each entry point (``inline="always"``); an event
+branch (a stick-slip change, a stop, the stroke's end) calls one separately compiled copy
+instead, so that a large body is not compiled once per call site.
+``benchmarks/bench_inline.py`` measures ``inline="never"`` against it, both variants in the
+same run, each from an empty cache, medians of 15 repeats on 2 cores
+(``benchmarks/results/inline.json``): inlined, the 16 × 40 optf TR surface takes 92 ms against
+173 ms (ratio 1.9), the 26 velocity steps of optt 3.3 ms against 5.5 ms, the physical surface
+127 ms against 267 ms, the physical steps 3.5 ms against 7.0 ms, with identical results; the
+compilation of those four entry points takes 78 s inlined against 42 s. Inlining is kept: the
+compilation is paid once per installation (the cache), the run time at every call.
 """
 
 from __future__ import annotations

@@ -1,0 +1,85 @@
+"""Compile the engine's cached functions before the test run, the work split over processes.
+
+``make test`` runs this as two processes at once (``python tests/support/precompile.py 0 2``
+and ``... 1 2``) before pytest: with a cold numba cache (a fresh clone) each part compiles
+its share of the engine's entry points into the on-disk cache, once; without it, both
+xdist workers and the first notebook kernels would compile the same functions at the same
+time. With a warm cache each part only loads what it calls (about 2 s).
+
+The workload is the public API with the argument types the library passes (a different type
+of an argument would be another specialization): every call below is one the tests and the
+chapters make.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+
+def _listing_harmonic() -> None:
+    from suspension_lib.model import harmonic
+    from suspension_lib.params import ParameterSet
+    from suspension_lib.stochastic import montecarlo, spectra
+
+    optf = ParameterSet.load("optf").system
+    for stick in ("thesis", "karnopp"):
+        harmonic.surface(optf, [0.0127], [1.5], stick=stick)
+        harmonic.surface(optf, [0.0127], [1.5], stick=stick, accelerate=True)
+        harmonic.steady_state(optf, 0.0127, 1.5, stick=stick, trajectory=True)
+    spectrum = spectra.load("field")
+    if spectrum is not None:
+        stochastic = ParameterSet.load("stochastic").system
+        montecarlo.monte_carlo(stochastic, spectrum, n_seeds=1, duration_s=0.2, transient_s=0.1)
+
+
+def _listing_steps() -> None:
+    from suspension_lib.model import transient
+    from suspension_lib.params import ParameterSet
+
+    optt = ParameterSet.load("optt").system
+    for stick in ("thesis", "karnopp"):
+        transient.velocity_steps(optt, np.array([1.0, 2.0]), stick=stick, trajectories=True)
+        transient.velocity_steps(optt, np.array([1.0, 2.0]), stick=stick)
+        transient.displacement_step(optt, -0.02, 0.5, stick=stick)
+        transient.velocity_step(optt, 2.0, stick=stick, base_velocity_m_per_s=0.3)
+
+
+def _physical_harmonic() -> None:
+    from suspension_lib.model import harmonic
+    from suspension_lib.params import ParameterSet
+
+    optf = ParameterSet.load("optf").system
+    for model in ("physical", "physical-2dof"):
+        harmonic.surface(optf, [0.0127], [1.5], model=model)
+        harmonic.steady_state(optf, 0.0127, 1.5, model=model)
+    harmonic.surface(optf, [0.0127], [1.5], model="physical", accelerate=True)
+
+
+def _physical_steps() -> None:
+    from suspension_lib.model import transient
+    from suspension_lib.params import ParameterSet
+
+    optt = ParameterSet.load("optt").system
+    for model in ("physical", "physical-2dof"):
+        transient.velocity_steps(optt, np.array([1.0, 2.0]), model=model)
+        transient.velocity_step(optt, 2.0, model=model)
+
+
+PARTS = (_physical_harmonic, _physical_steps, _listing_steps, _listing_harmonic)
+"""The workloads, dealt round-robin to the processes (largest compile first: with two
+processes, the physical harmonic runs and the listing steps against the physical steps and
+the listing harmonic runs, about half of the compile time each)."""
+
+
+def main(argv: list[str]) -> int:
+    index, count = (int(a) for a in argv) if argv else (0, 1)
+    for k, work in enumerate(PARTS):
+        if k % count == index:
+            work()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
