@@ -425,7 +425,7 @@ def run_grid(
     _check_positive("amplitude_m", amps)
     _check_positive("frequency_hz", freqs)
     if isinstance(params, SystemParams):
-        table = np.ascontiguousarray(np.broadcast_to(params.as_array(), (amps.size, N_KEYS)))
+        table = params.as_table(amps.size)
     else:
         table = np.ascontiguousarray(params, dtype=np.float64)
         if table.shape != (amps.size, N_KEYS):
@@ -709,7 +709,7 @@ def physical_run_grid(
     sag = static_sag_m(params, phys)
     u_s = static_tyre_deflection_m(params, phys) if two else 0.0
     n = amps.size
-    table = np.ascontiguousarray(np.broadcast_to(params.as_array(), (n, N_KEYS)))
+    table = params.as_table(n)
     order = np.argsort(np.arange(n) % numba.get_num_threads(), kind="stable")
     _load_engine(q)
     start = time.perf_counter()

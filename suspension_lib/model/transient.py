@@ -471,7 +471,7 @@ def _run_steps(
     if not (math.isfinite(t_max) and t_max > 0.0):
         raise ValueError(f"duration_s: must be finite and > 0 (got {t_max})")
     n = z0.size
-    table = np.ascontiguousarray(np.broadcast_to(params.as_array(), (n, params.as_array().size)))
+    table = params.as_table(n)
     m = int(math.ceil(t_max / h)) + 2 if record else 1
     recs = np.zeros((n, 4, m))
     # Load (or compile) the kernel with an empty call first, so ``seconds`` is engine time.
@@ -796,7 +796,7 @@ def _physical_steps(
         raise ValueError(f"duration_s: must be finite and > 0 (got {t_max})")
     n = v.size
     p = params.as_array()
-    table = np.ascontiguousarray(np.broadcast_to(p, (n, p.size)))
+    table = params.as_table(n)
     m = int(math.ceil(t_max / h)) + 2 if record else 1
     recs = np.zeros((n, engine.PSREC_UD + 1, m))
     empty = np.zeros(0)

@@ -277,6 +277,22 @@ class SystemParams:
         """
         return np.array([getattr(self, k) for k in SYSTEM_KEYS], dtype=np.float64)
 
+    def as_table(self, n: int) -> np.ndarray:
+        """:meth:`as_array` repeated in ``n`` rows: the parameter table of the engine's grids.
+
+        Always a new writable C-contiguous array: the compiled grids are specialized on the
+        array type, and a read-only view (``np.broadcast_to`` of one row needs no copy) would
+        compile a second copy of a grid for single cases.
+
+        Examples
+        --------
+        >>> from suspension_lib import params
+        >>> t = params.load("optf").system.as_table(1)
+        >>> t.shape, t.flags.writeable, t.flags.c_contiguous
+        ((1, 15), True, True)
+        """
+        return np.tile(self.as_array(), (n, 1))
+
 
 # --- safe evaluation of listing expressions ---------------------------------------------
 

@@ -67,17 +67,19 @@ def _physical_steps() -> None:
         transient.velocity_step(optt, 2.0, model=model)
 
 
-PARTS = (_physical_harmonic, _physical_steps, _listing_steps, _listing_harmonic)
-"""The workloads, dealt round-robin to the processes (largest compile first: with two
-processes, the physical harmonic runs and the listing steps against the physical steps and
-the listing harmonic runs, about half of the compile time each)."""
+PARTS = ((_physical_harmonic, _physical_steps), (_listing_steps, _listing_harmonic))
+"""The workloads, one part per process (dealt round-robin): a model's entry points share
+their plain-njit helpers, which each process compiles for itself, so a model stays in one
+process. From an empty cache (2 cores): physical 58 s against listing 33 s; split across the
+models instead (the physical harmonic runs with the listing steps), 48 s against 63 s."""
 
 
 def main(argv: list[str]) -> int:
     index, count = (int(a) for a in argv) if argv else (0, 1)
-    for k, work in enumerate(PARTS):
+    for k, part in enumerate(PARTS):
         if k % count == index:
-            work()
+            for work in part:
+                work()
     return 0
 
 
