@@ -28,12 +28,15 @@ html: install
 ## book in Chromium, in one pytest run on both cores (pytest-xdist): the longest work units
 ## first, a notebook's cells on one worker (one kernel), the Dask files together (conftest.py).
 ## NUMBA_NUM_THREADS=1 keeps each worker on one core. Chapter results of nbval's kernels go to
-## _build/nbval-results (a unit test or doctest sets its own folder).
+## _build/nbval-results (a unit test or doctest sets its own folder). Before pytest, the engine
+## is compiled into numba's cache in two processes (tests/support/precompile.py: the physical
+## model in one, the listing model and then the book's HTML in the other), so that the workers
+## and kernels do not compile the same functions at once; with a warm cache this takes ~3 s.
 XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: install
 	$(BIN)/python tests/support/precompile.py 0 2 & pid=$$!; \
-	$(BIN)/python tests/support/precompile.py 1 2 && wait $$pid
-	$(BIN)/suspension book --no-execute --quiet
+	$(BIN)/python tests/support/precompile.py 1 2 && \
+	$(BIN)/suspension book --no-execute --quiet && wait $$pid
 	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
 
 lint: install

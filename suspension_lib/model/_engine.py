@@ -1299,41 +1299,21 @@ def _phys_hold(p, q, z, u, ud, stop, air, ydd):
 def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     """One RK4 step of the physical model; the state and derivatives at its end.
 
-    One mass: u = u̇ = ü = 0 throughout, so only z and ż are stepped (the same arithmetic
-    on z, ż as the two-mass branch, without the zero terms).
+    One mass: u = u̇ = ü = 0 throughout and the tyre never lifts off, so the u terms stay
+    exactly zero and z, ż get the arithmetic of the two-mass steps.
     """
     hh = 0.5 * h
-    if q[Q_TWO] < 0.5:
+    two = q[Q_TWO] > 0.5
+    if not two:
         if stuck:
             return z, 0.0, 0.0, 0.0, 0.0, 0.0
-        # The listing's _rk4 loop: the force kernel is compiled (inlined) once.
-        kz = zd
-        kv = az
-        sz = zd
-        sv = az
-        zz = z
-        vv = zd
-        acc = az
-        for st in range(4):
-            c = hh if st < 2 else h
-            bydd = ydd_m if st < 2 else ydd_e
-            if st < 3:
-                zz = z + c * kz
-                vv = zd + c * kv
-            else:
-                zz = z + h / 6.0 * sz
-                vv = zd + h / 6.0 * sv
-            acc, _b = _phys_acc(p, q, s, stop, False, False, zz, vv, 0.0, 0.0, bydd)
-            if st < 3:
-                w = 2.0 if st < 2 else 1.0
-                kz = vv
-                kv = acc
-                sz += w * vv
-                sv += w * acc
-        return zz, vv, 0.0, 0.0, acc, 0.0
-    # Two masses: the same loop over the stages on (z, ż, u, u̇); stuck, z stays (k_z = 0)
-    # and ż ends at 0. The sums run in the order of the classical formula
-    # y + h/6·(k1 + 2 k2 + 2 k3 + k4), so the arithmetic is that of the unrolled stages.
+        u = 0.0
+        ud = 0.0
+        au = 0.0
+        air = False
+    # The stages run in a loop, so that the force kernel is compiled (inlined) once, on
+    # (z, ż, u, u̇); stuck, z stays (k_z = 0) and ż ends at 0. The sums run in the order of
+    # the classical formula y + h/6·(k1 + 2 k2 + 2 k3 + k4).
     kz = 0.0 if stuck else zd
     kv = az
     ku = ud
@@ -1366,6 +1346,8 @@ def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
             sv += w * kv
             su += w * ku
             sw += w * kw
+    if not two:
+        return zz, vv, 0.0, 0.0, a, 0.0
     return zz, vv, uu, ww, a, b
 
 
