@@ -55,10 +55,10 @@ branch (a stick-slip change, a stop, the stroke's end) calls one separately comp
 instead, so that a large body is not compiled once per call site.
 ``benchmarks/bench_inline.py`` measures ``inline="never"`` against it, both variants in the
 same run, each from an empty cache, medians of 15 repeats on 2 cores
-(``benchmarks/results/inline.json``): inlined, the 16 × 40 optf TR surface takes 92 ms against
-173 ms (ratio 1.9), the 26 velocity steps of optt 3.3 ms against 5.5 ms, the physical surface
-127 ms against 267 ms, the physical steps 3.5 ms against 7.0 ms, with identical results; the
-compilation of those four entry points takes 78 s inlined against 42 s. Inlining is kept: the
+(``benchmarks/results/inline.json``): inlined, the 16 × 40 optf TR surface takes 83 ms against
+164 ms (ratio 2.0), the 26 velocity steps of optt 2.9 ms against 5.2 ms, the physical surface
+120 ms against 250 ms, the physical steps 3.4 ms against 6.6 ms, with identical results; the
+compilation of those four entry points takes 83 s inlined against 38 s. Inlining is kept: the
 compilation is paid once per installation (the cache), the run time at every call.
 """
 
