@@ -176,6 +176,23 @@ def test_force_damping_is_the_force_at_the_rms_velocity():
     )
 
 
+@pytest.mark.parametrize("law", [linearization.energy_damping, linearization.force_damping])
+def test_damping_laws_float_path_is_bit_identical_to_the_array_path(law):
+    """The iterations' plain-float path gives the array path's bits, and 0 amplitude its inf."""
+    rng = np.random.default_rng(3)
+    w = rng.uniform(0.5, 130.0, 500)
+    z = 10.0 ** rng.uniform(-9.0, -0.5, 500)
+    coeffs = (rng.uniform(0.0, 900.0, 500), rng.uniform(0.0, 60.0, 500), rng.uniform(0, 9, 500))
+    for j in range(w.size):
+        q, f, lam = (float(c[j]) for c in coeffs)
+        fast = law(float(w[j]), float(z[j]), q, f, lam)
+        assert type(fast) is float
+        assert fast == float(law(w[j : j + 1], z[j : j + 1], q, f, lam)[0])
+    assert law(9.0, 0.0, 35.0, 24.0) == math.inf
+    with np.errstate(invalid="ignore"):
+        assert math.isnan(law(9.0, 0.0, 35.0, 0.0))  # 0/0, as NumPy gives it
+
+
 def test_air_stiffness_formulas_against_the_engine_force_law(stochastic):
     """Energy: ∫ F_air over a compression + an extension quarter = k_air Z²; force: secants."""
     terms = NonlinearTerms.from_params(stochastic)

@@ -323,6 +323,18 @@ class NonlinearTerms:
 
 # --- equivalent coefficients (Appendix III formulas) ------------------------------------
 
+# The damping laws below take arrays or plain Python floats. The harmonic iterations call
+# them millions of times with one line's floats (chapter 7's optimizations: 8 million calls):
+# for floats the law is evaluated in Python floats, the same IEEE-754 double operations in the
+# same order as NumPy's, so the result is bit-identical, without NumPy's per-call cost of
+# asarray and errstate (issue #15: 80 % of chapter 7's time). A division by zero, which Python
+# floats raise and NumPy turns into ±inf, takes the array path.
+
+
+def _plain(a: object, b: object) -> bool:
+    """Whether both values are plain Python floats (the iterations' scalar path)."""
+    return type(a) is float and type(b) is float
+
 
 def energy_damping(
     omega: float | np.ndarray,
@@ -330,12 +342,14 @@ def energy_damping(
     quadratic_kg_per_m: float = 0.0,
     coulomb_N: float = 0.0,
     laminar_N_s_per_m: float = 0.0,
-) -> np.ndarray:
+) -> float | np.ndarray:
     """Harmonic (energy) equivalent damping, ``L + 8TωZ/(3π) + 4F/(πωZ)``, N·s/m.
 
     HL50/EHL50 ``C2=8.*C(1)*T*W*Z/(3.*3.14)+4.*FCOUL*Z/(3.14*W*Z**2.)``: the energy a
     quadratic (``T ż|ż|``) and a Coulomb (``F sgn ż``) damper dissipate per cycle of
     ``z = Z sin ωt``, equated to ``π c ω Z²`` (Jacobsen/Den Hartog).
+
+    A float for float arguments, else an array.
 
     Examples
     --------
@@ -345,14 +359,18 @@ def energy_damping(
     >>> round(float(energy_damping(w, 0.02, quadratic_kg_per_m=500.0, coulomb_N=20.0)), 2)
     207.99
     """
-    w = np.asarray(omega, float)
-    z = np.asarray(amplitude_m, float)
-    with np.errstate(divide="ignore"):
+
+    def law(w, z):
         return (
             laminar_N_s_per_m
             + 8.0 * quadratic_kg_per_m * w * z / (3.0 * math.pi)
             + 4.0 * coulomb_N / (math.pi * w * z)
         )
+
+    if _plain(omega, amplitude_m) and math.pi * omega * amplitude_m != 0.0:
+        return law(omega, amplitude_m)
+    with np.errstate(divide="ignore"):
+        return law(np.asarray(omega, float), np.asarray(amplitude_m, float))
 
 
 def force_damping(
@@ -361,11 +379,13 @@ def force_damping(
     quadratic_kg_per_m: float = 0.0,
     coulomb_N: float = 0.0,
     laminar_N_s_per_m: float = 0.0,
-) -> np.ndarray:
+) -> float | np.ndarray:
     """Harmonic (force) equivalent damping, ``L + T ż_r + F/ż_r``, ``ż_r = ωZ/√2``, N·s/m.
 
     PFL50/ESL50 ``C2=(C(1)*T*(W*Z*.70711)**2.+FCOUL)/(Z*W*.70711)``: the damper force at
     the rms relative velocity divided by that velocity.
+
+    A float for float arguments, else an array.
 
     Examples
     --------
@@ -375,9 +395,16 @@ def force_damping(
     >>> round(float(force_damping(w, 0.02, quadratic_kg_per_m=500.0, coulomb_N=20.0)), 2)
     201.4
     """
-    v = RMS_FACTOR * np.asarray(omega, float) * np.asarray(amplitude_m, float)
-    with np.errstate(divide="ignore"):
+
+    def law(v):
         return laminar_N_s_per_m + quadratic_kg_per_m * v + coulomb_N / v
+
+    if _plain(omega, amplitude_m):
+        v = RMS_FACTOR * omega * amplitude_m
+        if v != 0.0:
+            return law(v)
+    with np.errstate(divide="ignore"):
+        return law(RMS_FACTOR * np.asarray(omega, float) * np.asarray(amplitude_m, float))
 
 
 def energy_stiffness(amplitude_m: float | np.ndarray, terms: NonlinearTerms) -> np.ndarray:
