@@ -133,3 +133,26 @@ def test_stochastic_problem_factors(linear):
     )
     with pytest.raises(ParameterError, match="not a design factor"):
         optimize.StochasticProblem(p, variables=("X",))
+
+
+def test_cases_share_the_input_records_and_the_shared_values_are_recomputable(monkeypatch):
+    """The input line mean squares are cached by realization (_INPUT_MS): a second case gets
+    the first's, and they equal a fresh synthesis and periodogram of the same records."""
+    system = ParameterSet.load("stochastic").system
+    field = spectra.load("field")
+    monkeypatch.setattr(montecarlo, "_INPUT_MS", {})
+    run = dict(n_seeds=2, duration_s=3.0, transient_s=0.5, seed=5)
+    a = montecarlo.monte_carlo(system, field, "all", **run)
+    assert len(montecarlo._INPUT_MS) == 2
+    b = montecarlo.monte_carlo(system, field, "coulomb", **run)
+    assert len(montecarlo._INPUT_MS) == 2
+    assert np.array_equal(a.input_ms_samples, b.input_ms_samples)
+    assert not np.array_equal(a.ms_acceleration_samples, b.ms_acceleration_samples)
+    for r, child in enumerate(np.random.SeedSequence(5).spawn(2)):
+        base = montecarlo.random_base(field, np.random.default_rng(child))
+        n = round(3.0 / montecarlo.DEFAULT_STEP_S)
+        t = 0.5 + montecarlo.DEFAULT_STEP_S * np.arange(n)
+        fresh, _ = montecarlo.line_mean_squares(
+            base.acceleration(t), montecarlo.DEFAULT_STEP_S, field.frequencies_hz
+        )
+        assert np.array_equal(a.input_ms_samples[r], fresh)

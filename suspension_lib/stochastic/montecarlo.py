@@ -565,8 +565,8 @@ def monte_carlo(
         xdd, z = simulate(system, base, duration_s, transient_s, step_s)
         acc[r], outside[r] = line_mean_squares(xdd, step_s, f)
         disp[r], _ = line_mean_squares(z, step_s, f)
-        t = transient_s + step_s * np.arange(xdd.size)
-        inp[r], _ = line_mean_squares(_chunked_acceleration(base, t), step_s, f)
+        inp[r] = _input_line_ms(spectrum, seed, r, subdivisions, jitter, base, transient_s,
+                                step_s, xdd.size)  # fmt: skip
     if bar is not None:
         bar.update(1)
         bar.close()
@@ -589,6 +589,42 @@ def monte_carlo(
         jitter=bool(jitter),
         seconds=float(seconds),
     )
+
+
+#: Line mean squares of the input records by realization and record (issue #15). The base
+#: motion of replication r depends on the spectrum, the root seed, r, the sub-lines and the
+#: jitter, never on the nonlinearity case, so the cases of a study (chapter 7 runs each of
+#: them with the same seeds) share one synthesis and periodogram of each input record.
+_INPUT_MS: dict[tuple, np.ndarray] = {}
+_INPUT_MS_SIZE = 256
+
+
+def _input_line_ms(
+    spectrum: Spectrum,
+    seed: int,
+    r: int,
+    subdivisions: int,
+    jitter: bool,
+    base: RandomBase,
+    transient_s: float,
+    step_s: float,
+    n: int,
+) -> np.ndarray:
+    """Line mean squares of replication r's input record (``base``, n samples from the
+    transient's end), computed once per realization and record (:data:`_INPUT_MS`)."""
+    key = (
+        spectrum.frequencies_hz.tobytes(),
+        spectrum.ms_acceleration_m2_per_s4.tobytes(),
+        int(seed), r, int(subdivisions), bool(jitter), float(transient_s), float(step_s), n,
+    )  # fmt: skip
+    if key not in _INPUT_MS:
+        if len(_INPUT_MS) >= _INPUT_MS_SIZE:
+            _INPUT_MS.clear()
+        t = transient_s + step_s * np.arange(n)
+        ms, _ = line_mean_squares(_chunked_acceleration(base, t), step_s, spectrum.frequencies_hz)
+        ms.flags.writeable = False
+        _INPUT_MS[key] = ms
+    return _INPUT_MS[key]
 
 
 def _chunked_acceleration(base: RandomBase, t: np.ndarray, chunk: int = 20000) -> np.ndarray:
