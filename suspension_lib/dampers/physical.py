@@ -168,6 +168,13 @@ def annulus_pressure_drop(a: float, b: float, q: float, p: PhysicalForkParams) -
     >>> round(annulus_pressure_drop(a, b, 1e-6, p) / 1e3, 1)  # kPa at 1 cm³/s
     1.4
     """
+    return _annulus_drop(_annulus_constants(a, b, p), q, p.density_kg_per_m3)
+
+
+def _annulus_constants(a: float, b: float, p: PhysicalForkParams) -> tuple[float, float, float]:
+    """``R_lam`` (Pa·s/m³), ``Q_c`` (m³/s) and ``2 C_d² A²`` (m⁴) of an annulus: what
+    :func:`annulus_pressure_drop` needs besides the flow (computed once per path by the
+    solvers, which evaluate the drop millions of times)."""
     g = fork_model.annulus_conductance(a, b)
     area = math.pi * (a * a - b * b)
     r_lam = 8.0 * p.viscosity_Pa_s * p.ring_length_m / (math.pi * g)
@@ -177,8 +184,14 @@ def annulus_pressure_drop(a: float, b: float, q: float, p: PhysicalForkParams) -
         * area
         / (p.density_kg_per_m3 * _hydraulic_diameter_annulus(a, b))
     )
+    return r_lam, q_c, 2.0 * p.discharge_coefficient**2 * area**2
+
+
+def _annulus_drop(constants: tuple[float, float, float], q: float, density: float) -> float:
+    """:func:`annulus_pressure_drop` from :func:`_annulus_constants`, Pa."""
+    r_lam, q_c, loss = constants
     friction = r_lam * q if q <= q_c else r_lam * q_c * (q / q_c) ** _BLASIUS_EXPONENT
-    return friction + p.density_kg_per_m3 * q * q / (2.0 * p.discharge_coefficient**2 * area**2)
+    return friction + density * q * q / loss
 
 
 def orifice_pressure_drop(area: float, q: float, p: PhysicalForkParams) -> float:
@@ -194,9 +207,20 @@ def orifice_pressure_drop(area: float, q: float, p: PhysicalForkParams) -> float
     >>> round(orifice_pressure_drop(2e-6, 1e-5, p) / 1e3)  # kPa at 10 cm³/s through 2 mm²
     22
     """
+    return _orifice_drop(_orifice_constants(area, p), q, p.density_kg_per_m3)
+
+
+def _orifice_constants(area: float, p: PhysicalForkParams) -> tuple[float, float]:
+    """``Q_c`` (m³/s) and ``2 C_d² A²`` (m⁴) of an orifice (:func:`orifice_pressure_drop`)."""
     d = math.sqrt(4.0 * area / math.pi)
     q_c = p.orifice_reynolds_critical * p.viscosity_Pa_s * area / (p.density_kg_per_m3 * d)
-    return p.density_kg_per_m3 * q * max(q, q_c) / (2.0 * p.discharge_coefficient**2 * area**2)
+    return q_c, 2.0 * p.discharge_coefficient**2 * area**2
+
+
+def _orifice_drop(constants: tuple[float, float], q: float, density: float) -> float:
+    """:func:`orifice_pressure_drop` from :func:`_orifice_constants`, Pa."""
+    q_c, loss = constants
+    return density * q * max(q, q_c) / loss
 
 
 def _invert(drop: Any, dp: float, q_hi: float) -> float:
@@ -210,15 +234,18 @@ def _invert(drop: Any, dp: float, q_hi: float) -> float:
 
 
 def _paths(p: PhysicalForkParams, z: float, direction: str) -> list[Any]:
-    paths = [lambda q: annulus_pressure_drop(p.path1_outer_radius_m, p.path1_inner_radius_m, q, p)]
+    """The open paths' pressure drops ``Δp_i(q)``, with their constants computed once."""
+    rho = p.density_kg_per_m3
+    c1 = _annulus_constants(p.path1_outer_radius_m, p.path1_inner_radius_m, p)
+    paths = [lambda q: _annulus_drop(c1, q, rho)]
     if direction == COMPRESSION and p.path2_area_m2 > 0:
-        paths.append(
-            lambda q: annulus_pressure_drop(p.path2_outer_radius_m, p.path2_inner_radius_m, q, p)
-        )
+        c2 = _annulus_constants(p.path2_outer_radius_m, p.path2_inner_radius_m, p)
+        paths.append(lambda q: _annulus_drop(c2, q, rho))
     ring = p.path1_area_m2 + (p.path2_area_m2 if direction == COMPRESSION else 0.0)
     rod = fork_model.turbulent_flow_area(p, z, direction) - ring
     if rod > 1e-15:
-        paths.append(lambda q: orifice_pressure_drop(rod, q, p))
+        c3 = _orifice_constants(rod, p)
+        paths.append(lambda q: _orifice_drop(c3, q, rho))
     return paths
 
 

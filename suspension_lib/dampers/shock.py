@@ -194,6 +194,15 @@ def orifice_flows(p: ShockParams, dp: float, u3: float = 0.0, u4: float = 0.0) -
     >>> round(q["Q"] * 1e6, 2)  # cm³/s
     202.2
     """
+    q1, q2, q3, q4, ql = q = _flows(p, dp, u3, u4)
+    return {"Q1": q1, "Q2": q2, "Q3": q3, "Q4": q4, "Q_leak": ql, "Q": _total(q)}
+
+
+def _flows(
+    p: ShockParams, dp: float, u3: float, u4: float
+) -> tuple[float, float, float, float, float]:
+    """(Q1, Q2, Q3, Q4, Q_leak) of :func:`orifice_flows` as a tuple, m³/s (the solvers call
+    it millions of times per chapter: no dict per call)."""
     s = _sqrt_term(p, dp)
     q1 = math.copysign(p.orifice_1_area_m2 * s, dp)
     if dp > 0:
@@ -213,7 +222,12 @@ def orifice_flows(p: ShockParams, dp: float, u3: float = 0.0, u4: float = 0.0) -
     else:
         q2 = q3 = q4 = 0.0
     ql = p.leakage_conductance_m3_per_Pa_s * dp
-    return {"Q1": q1, "Q2": q2, "Q3": q3, "Q4": q4, "Q_leak": ql, "Q": q1 + q2 + q3 + q4 + ql}
+    return q1, q2, q3, q4, ql
+
+
+def _total(q: tuple[float, float, float, float, float]) -> float:
+    """The net flow ``Q1 + Q2 + Q3 + Q4 + Q_leak`` of :func:`_flows`, m³/s."""
+    return q[0] + q[1] + q[2] + q[3] + q[4]
 
 
 def _bracket(p: ShockParams, q: float) -> tuple[float, float]:
@@ -357,21 +371,28 @@ class ShockSimulation:
     Q_piston: NDArray[np.float64]
 
 
+def _valve_dynamics(v: dict[str, float]) -> tuple[float, float, float, float, float, float]:
+    """The data :func:`_valve_step` uses, from :meth:`ShockParams.valve`: mass, damping, k,
+    A_v, preload u_i and max lift (SI), as a tuple (no dict lookups per step)."""
+    return v["mass"], v["damping"], v["k"], v["area"], v["preload"], v["max_lift"]
+
+
 def _valve_step(
-    v: dict[str, float], u: float, w: float, dp: float, dt: float
+    v: tuple[float, float, float, float, float, float], u: float, w: float, dp: float, dt: float
 ) -> tuple[float, float]:
     """Backward-Euler step of ``m ü + c u̇ + k (u_i + u) = Δp A_v`` with the seat and the stop.
 
-    Returns the new lift and velocity; the lift is a non-decreasing function of ``Δp``.
+    ``v`` is :func:`_valve_dynamics` of the valve. Returns the new lift and velocity; the lift
+    is a non-decreasing function of ``Δp``.
     """
-    m, c, k = v["mass"], v["damping"], v["k"]
-    drive = max(dp, 0.0) * v["area"] - k * (v["preload"] + u)
+    m, c, k, area, preload, max_lift = v
+    drive = max(dp, 0.0) * area - k * (preload + u)
     w_new = (drive + m * w / dt) / (m / dt + c + k * dt)
     u_new = u + dt * w_new
     if u_new <= 0.0:
         return 0.0, 0.0
-    if u_new >= v["max_lift"]:
-        return v["max_lift"], 0.0
+    if u_new >= max_lift:
+        return max_lift, 0.0
     return u_new, w_new
 
 
@@ -420,7 +441,7 @@ def simulate(
         raise ValueError("t, z and zdot must have the same shape")
     if n > 1 and np.any(np.diff(t) <= 0):
         raise ValueError("t must be strictly increasing")
-    valves = (p.valve(3), p.valve(4))
+    valves = (_valve_dynamics(p.valve(3)), _valve_dynamics(p.valve(4)))
     cols = {
         k: np.zeros(n) for k in ("dp", "u3", "u4", "v3", "v4", "Q1", "Q2", "Q3", "Q4", "Q_leak")
     }
@@ -440,7 +461,7 @@ def simulate(
             ) -> float:
                 a3, _ = _valve_step(valves[0], uo[0], wo[0], x, dt)
                 a4, _ = _valve_step(valves[1], uo[1], wo[1], x, dt)
-                return orifice_flows(p, x, a3, a4)["Q"] - q
+                return _total(_flows(p, x, a3, a4)) - q
 
             dp = _solve(balance, p, q)
             u[0], w[0] = _valve_step(valves[0], uo[0], wo[0], dp, dt)
