@@ -295,3 +295,27 @@ def test_physical_module_examples_run():
 
     result = doctest.testmod(physical, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_physical_parameters_are_parsed_once_per_version_of_the_file(tmp_path, monkeypatch):
+    """load_physical() reads each YAML file once (the objectives call it per evaluation), and
+    an edited file is read again."""
+    import shutil
+
+    from suspension_lib._resources import data_dir
+
+    shutil.copytree(data_dir() / "physical", tmp_path / "physical")
+    monkeypatch.setattr(physical, "data_dir", lambda: tmp_path)
+    parsed = []
+    real = physical.load_yaml
+    monkeypatch.setattr(physical, "load_yaml", lambda text: parsed.append(1) or real(text))
+    physical._read_parameters.cache_clear()
+    first = physical.load_physical()
+    assert first == physical.load_physical() and len(parsed) == len(physical.PHYSICAL_FILES)
+    stops = tmp_path / "physical" / "stops.yaml"
+    text = stops.read_text(encoding="utf-8")
+    assert "value: 1.0e8" in text
+    stops.write_text(text.replace("value: 1.0e8", "value: 200000000.0", 1), encoding="utf-8")
+    assert physical.load_physical().stop_stiffness_N_per_m == 2.0e8
+    assert len(parsed) == len(physical.PHYSICAL_FILES) + 1
+    physical._read_parameters.cache_clear()

@@ -47,8 +47,10 @@ the same conditions).
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -129,10 +131,27 @@ def _load_parameters(names: Sequence[str]) -> tuple[dict[str, float], dict[str, 
     sources: dict[str, str] = {}
     for name in names:
         path = data_dir() / "physical" / f"{name}.yaml"
-        doc = load_yaml(path.read_text(encoding="utf-8"))
-        for key, entry in doc["parameters"].items():
-            values[key] = float(entry["value"])
-            sources[key] = " ".join(str(entry.get("source", "")).split())
+        stat = path.stat()
+        file_values, file_sources = _read_parameters(path, stat.st_mtime_ns, stat.st_size)
+        values.update(file_values)
+        sources.update(file_sources)
+    return values, sources
+
+
+@functools.lru_cache(maxsize=32)
+def _read_parameters(
+    path: Path, mtime_ns: int, size: int
+) -> tuple[dict[str, float], dict[str, str]]:
+    """One file's values and sources, parsed once per version of the file (its modification
+    time and size are part of the key). The objectives of the physical design problems load
+    the parameters at every evaluation: without the cache, chapter 8 parsed the YAML files
+    some 15 000 times (issue #15). Callers copy the dicts (:func:`_load_parameters`)."""
+    values: dict[str, float] = {}
+    sources: dict[str, str] = {}
+    doc = load_yaml(path.read_text(encoding="utf-8"))
+    for key, entry in doc["parameters"].items():
+        values[key] = float(entry["value"])
+        sources[key] = " ".join(str(entry.get("source", "")).split())
     return values, sources
 
 
