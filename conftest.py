@@ -55,21 +55,26 @@ DASK_TEST_FILES = {"test_sweep", "test_sweep_trust"}
 ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
 
 #: The longest work units, longest first, as measured on the 2-core machine with a warm numba
-#: cache (one worker's seconds, 2026-12-20): the three heavy chapters under nbval (ch6 100,
-#: ch8 80, ch7 58), the Dask group (30), the user-set runs of ch7 (27) and ch8 (21), the
-#: wheel (25), the browser tests (14), the user-set runs of ch3 and ch6 (14, 13). A unit not
+#: cache (one worker's seconds, 2026-12-21): the three heavy chapters under nbval (ch6 143,
+#: ch8 92, ch7 65), test_runs (39), the wheel (34), the Dask group (33), the user-set run of
+#: ch7 (32), ch3 under nbval (31), test_cli (27), the user-set run of ch8 (27), the physical
+#: dampers (23), the user-set runs of ch6 and ch3 (19, 18), the browser tests (14). A unit not
 #: named here follows them, in collection order. A wrong order costs time, never a result.
 LONGEST_FIRST = (
     "ch6_optimization.ipynb",
     "ch8_physical.ipynb",
     "ch7_stochastic.ipynb",
+    "test_runs",
+    "test_wheel",
     "dask",
     "test_chapters_user_set[ch7]",
-    "test_wheel",
+    "ch3_dampers.ipynb",
+    "test_cli",
     "test_chapters_user_set[ch8]",
-    "test_browser",
-    "test_chapters_user_set[ch3]",
+    "test_dampers_physical",
     "test_chapters_user_set[ch6]",
+    "test_chapters_user_set[ch3]",
+    "test_browser",
 )
 
 
