@@ -359,18 +359,16 @@ def energy_damping(
     >>> round(float(energy_damping(w, 0.02, quadratic_kg_per_m=500.0, coulomb_N=20.0)), 2)
     207.99
     """
-
-    def law(w, z):
-        return (
-            laminar_N_s_per_m
-            + 8.0 * quadratic_kg_per_m * w * z / (3.0 * math.pi)
-            + 4.0 * coulomb_N / (math.pi * w * z)
-        )
-
+    q, f, lam = quadratic_kg_per_m, coulomb_N, laminar_N_s_per_m
     if _plain(omega, amplitude_m) and math.pi * omega * amplitude_m != 0.0:
-        return law(omega, amplitude_m)
+        return _energy_law(omega, amplitude_m, q, f, lam)
     with np.errstate(divide="ignore"):
-        return law(np.asarray(omega, float), np.asarray(amplitude_m, float))
+        return _energy_law(np.asarray(omega, float), np.asarray(amplitude_m, float), q, f, lam)
+
+
+def _energy_law(w: Any, z: Any, quadratic: float, coulomb: float, laminar: float) -> Any:
+    """The law of :func:`energy_damping` (floats or arrays)."""
+    return laminar + 8.0 * quadratic * w * z / (3.0 * math.pi) + 4.0 * coulomb / (math.pi * w * z)
 
 
 def force_damping(
@@ -395,16 +393,19 @@ def force_damping(
     >>> round(float(force_damping(w, 0.02, quadratic_kg_per_m=500.0, coulomb_N=20.0)), 2)
     201.4
     """
-
-    def law(v):
-        return laminar_N_s_per_m + quadratic_kg_per_m * v + coulomb_N / v
-
+    q, f, lam = quadratic_kg_per_m, coulomb_N, laminar_N_s_per_m
     if _plain(omega, amplitude_m):
         v = RMS_FACTOR * omega * amplitude_m
         if v != 0.0:
-            return law(v)
+            return _force_law(v, q, f, lam)
     with np.errstate(divide="ignore"):
-        return law(RMS_FACTOR * np.asarray(omega, float) * np.asarray(amplitude_m, float))
+        return _force_law(RMS_FACTOR * np.asarray(omega, float) * np.asarray(amplitude_m, float),
+                          q, f, lam)  # fmt: skip
+
+
+def _force_law(v: Any, quadratic: float, coulomb: float, laminar: float) -> Any:
+    """The law of :func:`force_damping` at the rms relative velocity ``v`` (floats or arrays)."""
+    return laminar + quadratic * v + coulomb / v
 
 
 def energy_stiffness(amplitude_m: float | np.ndarray, terms: NonlinearTerms) -> np.ndarray:
@@ -955,18 +956,22 @@ def _harmonic_iteration(
     d_cap = _DENOMINATOR_CAP[method]
     c = START_DAMPING_N_S_PER_M
     k = terms.spring_rate_N_per_m
+    # Loop invariants, hoisted (each the same floating-point value the loop computed).
+    mw2 = m * omega * omega
+    mw2y = mw2 * amplitude
+    q, f, lam = terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
+    rtol, floor = tol.damping_rtol, tol.min_amplitude_m
+    isfinite, sqrt = math.isfinite, math.sqrt
     for it in range(1, tol.max_iterations + 1):
-        d = (k - m * omega * omega) ** 2 + (omega * c) ** 2
-        z = m * omega * omega * amplitude / math.sqrt(d)
-        c2 = float(
-            damping(omega, z, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m)
-        )
+        d = (k - mw2) ** 2 + (omega * c) ** 2
+        z = mw2y / sqrt(d)
+        c2 = damping(omega, z, q, f, lam)
         err = c - c2
-        converged_c = abs(err) <= tol.damping_rtol * abs(c2) if math.isfinite(c2) else False
+        converged_c = abs(err) <= rtol * abs(c2) if isfinite(c2) else False
         c = abs(c2 + err / 2.0)
-        if c >= c_cap or not math.isfinite(c):
+        if c >= c_cap or not isfinite(c):
             return math.inf, k, it, "damping cap"
-        if abs(z) <= tol.min_amplitude_m:
+        if abs(z) <= floor:
             return math.inf, k, it, "amplitude floor"
         if d_cap is not None and d >= d_cap:
             return math.inf, k, it, "denominator cap"
