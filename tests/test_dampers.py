@@ -186,10 +186,16 @@ def test_relief_valves_cap_the_pressure_drop():
     u4=st.floats(0.0, 2e-3),
 )
 def test_flow_balance_conserves_volume(v, u3, u4):
+    def total(dp: float) -> float:
+        flows = shock.orifice_flows(SHOCK, dp, u3, u4)
+        return flows["Q1"] + flows["Q2"] + flows["Q3"] + flows["Q4"] + flows["Q_leak"]
+
     dp = shock.pressure_drop(SHOCK, v, u3, u4)
-    flows = shock.orifice_flows(SHOCK, dp, u3, u4)
-    parts = flows["Q1"] + flows["Q2"] + flows["Q3"] + flows["Q4"] + flows["Q_leak"]
-    assert parts == pytest.approx(v * SHOCK.annulus_area_m2, rel=1e-8, abs=1e-15)
+    # Conserved to the root's tolerance: the flow change over the Δp tolerance of the solve
+    # (near v = 0 the drop is nano-pascals and the absolute tolerance dominates).
+    step = shock.BALANCE_XTOL_PA + shock.BALANCE_RTOL * abs(dp)
+    slack = abs(total(dp + step) - total(dp - step))
+    assert total(dp) == pytest.approx(v * SHOCK.annulus_area_m2, rel=1e-8, abs=1e-15 + slack)
 
 
 def test_simulation_conserves_volume_at_every_step():

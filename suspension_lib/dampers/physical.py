@@ -43,8 +43,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
+from suspension_lib._roots import brentq
 from suspension_lib.dampers import fork as fork_model
 from suspension_lib.dampers import rig
 from suspension_lib.dampers import shock as shock_model

@@ -35,8 +35,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
+from suspension_lib._roots import brentq
 from suspension_lib.params import ParameterError
 from suspension_lib.params.dampers import DamperParams, spec
 
@@ -239,11 +239,15 @@ def _bracket(p: ShockParams, q: float) -> tuple[float, float]:
     return (0.0, bound) if q > 0 else (-bound, 0.0)
 
 
+#: Tolerances of the flow balance's root: ``Δp`` within ``xtol + rtol·|Δp|``, Pa.
+BALANCE_XTOL_PA, BALANCE_RTOL = 1e-9, 1e-12
+
+
 def _solve(balance: Any, p: ShockParams, q: float) -> float:
     if q == 0.0:
         return 0.0
     lo, hi = _bracket(p, q)
-    return float(brentq(balance, lo, hi, xtol=1e-9, rtol=1e-12, maxiter=200))
+    return float(brentq(balance, lo, hi, xtol=BALANCE_XTOL_PA, rtol=BALANCE_RTOL, maxiter=200))
 
 
 def pressure_drop(p: ShockParams, zdot: float, u3: float = 0.0, u4: float = 0.0) -> float:

@@ -55,6 +55,7 @@ from pathlib import Path
 import numpy as np
 
 from suspension_lib._resources import data_dir, load_yaml
+from suspension_lib._roots import brentq
 from suspension_lib.model import MODELS
 from suspension_lib.model.forces import (
     N_Q,
@@ -307,8 +308,6 @@ def static_sag_m(system: SystemParams, phys: PhysicalParams | None = None) -> fl
     >>> round(static_sag_m(params.load("optf").system) * 1000, 1)  # mm
     147.9
     """
-    from scipy.optimize import brentq  # here, not at import: 0.3 s of every command's start
-
     phys = phys or load_physical()
     p = system.as_array()
     q = physical_vector(phys)
