@@ -193,6 +193,44 @@ def test_damping_laws_float_path_is_bit_identical_to_the_array_path(law):
         assert math.isnan(law(9.0, 0.0, 35.0, 0.0))  # 0/0, as NumPy gives it
 
 
+@pytest.mark.parametrize("energy", [True, False])
+def test_compiled_damping_fixed_point_is_bit_identical_to_python(energy, monkeypatch):
+    """The compiled loop against the same function run by Python, with Python's own ``x ** y``
+    and the laws as Python functions (the loop the iterations ran before it was compiled):
+    the same outcome, iteration and bits of c and z at 400 random lines run to their end,
+    caps included, and at 4000 single iterations (where one differing bit of ``(k - mω²)²``
+    would show: C's ``pow(x, 2)`` differs from ``x * x`` in about 1 double of 1200)."""
+    compiled = linearization._fixed_point()
+    rng = np.random.default_rng(11)
+    outcomes = set()
+    cases = []
+    for case in range(4400):
+        omega = float(rng.uniform(0.5, 130.0))
+        k = float(rng.uniform(500.0, 8000.0))
+        m = float(rng.uniform(5.0, 60.0))
+        amp = float(10.0 ** rng.uniform(-5.0, -1.0))
+        laws = tuple(float(x) for x in (rng.uniform(0, 900), rng.uniform(0, 60), rng.uniform(0, 9)))
+        c_cap = float(10.0 ** rng.uniform(3.0, 8.0))
+        d_cap = float(10.0 ** rng.uniform(8.0, 14.0))
+        floor = float(10.0 ** rng.uniform(-9.0, -4.0))
+        args = (energy, omega, 14.6, k, m * omega * omega, m * omega * omega * amp, laws,
+                float(10.0 ** rng.uniform(-12, -2)), floor, c_cap, bool(rng.integers(2)), d_cap,
+                int(rng.integers(1, 50)), int(rng.integers(50, 3000)), 2.0)  # fmt: skip
+        if case >= 400:
+            args = (*args[:12], 7, 7, 2.0)  # one iteration
+        cases.append((args, compiled(*args)))
+    monkeypatch.setattr(linearization, "_c_pow", lambda x, y: x**y)
+    monkeypatch.setattr(linearization, "_force_law_compiled", linearization._force_law)
+    monkeypatch.setattr(linearization, "_energy_law_compiled", linearization._energy_law)
+    for args, got in cases:
+        expected = linearization._damping_fixed_point(*args)
+        assert got[0] == expected[0] and got[3] == expected[3], args
+        assert np.float64(got[1]).tobytes() == np.float64(expected[1]).tobytes(), args
+        assert np.float64(got[2]).tobytes() == np.float64(expected[2]).tobytes(), args
+        outcomes.add(got[0])
+    assert len(outcomes) >= 3, outcomes  # the random lines reach caps as well as convergence
+
+
 def test_air_stiffness_formulas_against_the_engine_force_law(stochastic):
     """Energy: ∫ F_air over a compression + an extension quarter = k_air Z²; force: secants."""
     terms = NonlinearTerms.from_params(stochastic)

@@ -942,41 +942,124 @@ def _sl_method(
     return c, k, iterations, "max iterations"
 
 
+# The damping fixed point of the harmonic iterations, compiled (issue #15: the iterations made
+# 7 million law evaluations in chapter 8 and as many in chapter 7, each a few microseconds of
+# Python). The compiled loop does the same IEEE-754 double operations in the same order as
+# the Python loop did, so every result is bit-identical: the laws are the same functions
+# (_force_law, _energy_law) compiled, a division by zero gives ±inf or NaN as NumPy's array
+# path gave (error_model="numpy"), and Python's ``x ** 2``, which is the C library's
+# ``pow(x, 2.0)`` (it differs from ``x * x`` in about 1 of 1200 doubles), is that same
+# ``pow``, with the exponent passed at run time so that LLVM cannot fold it into ``x * x``.
+# The stiffness updates stay in Python (NumPy's log1p and scalar powers, about 1 call in
+# 40). Numba is imported, and the loop compiled or loaded from numba's cache, at the first
+# iteration, not at import.
+_FIXED_POINT_CONVERGED, _DAMPING_CAPPED, _AMPLITUDE_FLOOR, _DENOMINATOR_CAPPED, _NO_FIXED_POINT = (
+    range(5)
+)
+_fixed_point_kernel: Any = None
+# Set by _fixed_point() before it compiles the loop that calls them.
+_c_pow: Any = None
+_force_law_compiled: Any = None
+_energy_law_compiled: Any = None
+
+
+def _damping_fixed_point(
+    energy: bool,
+    omega: float,
+    c: float,
+    k: float,
+    mw2: float,
+    mw2y: float,
+    laws: tuple[float, float, float],
+    rtol: float,
+    floor: float,
+    c_cap: float,
+    has_d_cap: bool,
+    d_cap: float,
+    it: int,
+    max_it: int,
+    two: float,
+) -> tuple[int, float, float, int]:
+    """Iterations ``it`` … ``max_it`` of HL50/EHL50/PFL50/ESL50 loop 20 at a fixed ``k``,
+    until the damping meets its tolerance or a cap (compiled by :func:`_fixed_point`).
+
+    ``laws`` is (T, F, L); ``two`` is 2.0 (see the comment above). Returns (outcome, c, the
+    amplitude z of the last iteration, the iteration it ended at).
+    """
+    q, f, lam = laws
+    z = 0.0
+    while it <= max_it:
+        d = _c_pow(k - mw2, two) + _c_pow(omega * c, two)
+        z = mw2y / math.sqrt(d)
+        if energy:
+            c2 = _energy_law_compiled(omega, z, q, f, lam)
+        else:
+            c2 = _force_law_compiled(RMS_FACTOR * omega * z, q, f, lam)
+        err = c - c2
+        converged_c = abs(err) <= rtol * abs(c2) if math.isfinite(c2) else False
+        c = abs(c2 + err / 2.0)
+        if c >= c_cap or not math.isfinite(c):
+            return _DAMPING_CAPPED, c, z, it
+        if abs(z) <= floor:
+            return _AMPLITUDE_FLOOR, c, z, it
+        if has_d_cap and d >= d_cap:
+            return _DENOMINATOR_CAPPED, c, z, it
+        if converged_c:
+            return _FIXED_POINT_CONVERGED, c, z, it
+        it += 1
+    return _NO_FIXED_POINT, c, z, max_it
+
+
+def _fixed_point() -> Any:
+    """:func:`_damping_fixed_point` compiled (numba, cached on disk; at the first call)."""
+    global _fixed_point_kernel, _c_pow, _force_law_compiled, _energy_law_compiled
+    if _fixed_point_kernel is None:
+        import numba
+
+        options = {"cache": True, "error_model": "numpy"}
+        _c_pow = numba.types.ExternalFunction(
+            "pow", numba.types.float64(numba.types.float64, numba.types.float64)
+        )
+        _force_law_compiled = numba.njit(**options)(_force_law)
+        _energy_law_compiled = numba.njit(**options)(_energy_law)
+        _fixed_point_kernel = numba.njit(**options)(_damping_fixed_point)
+    return _fixed_point_kernel
+
+
 def _harmonic_iteration(
     method: str, terms: NonlinearTerms, omega: float, amplitude: float, tol: Tolerances
 ) -> tuple[float, float, int, str]:
-    """HL50/EHL50/PFL50/ESL50 loop 20: (c, k) at one line; see the module docstring."""
+    """HL50/EHL50/PFL50/ESL50 loop 20: (c, k) at one line; see the module docstring.
+
+    The damping's fixed point at each ``k`` is :func:`_damping_fixed_point` (compiled); the
+    stiffness update between them is here.
+    """
     if amplitude <= 0.0:
         return math.nan, math.nan, 0, "no excitation"
     m = terms.mass_kg
     energy = method in ("HLEM", "DHLEM")
-    damping = energy_damping if energy else force_damping
     stiffness = energy_stiffness if energy else force_stiffness
-    c_cap = _DAMPING_CAP[method]
     d_cap = _DENOMINATOR_CAP[method]
     c = START_DAMPING_N_S_PER_M
     k = terms.spring_rate_N_per_m
-    # Loop invariants, hoisted (each the same floating-point value the loop computed).
     mw2 = m * omega * omega
-    mw2y = mw2 * amplitude
-    q, f, lam = terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
-    rtol, floor = tol.damping_rtol, tol.min_amplitude_m
-    isfinite, sqrt = math.isfinite, math.sqrt
-    for it in range(1, tol.max_iterations + 1):
-        d = (k - mw2) ** 2 + (omega * c) ** 2
-        z = mw2y / sqrt(d)
-        c2 = damping(omega, z, q, f, lam)
-        err = c - c2
-        converged_c = abs(err) <= rtol * abs(c2) if isfinite(c2) else False
-        c = abs(c2 + err / 2.0)
-        if c >= c_cap or not isfinite(c):
+    fixed_point = _fixed_point()
+    laws = (terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m)
+    caps = (_DAMPING_CAP[method], d_cap is not None, 0.0 if d_cap is None else d_cap)
+    it = 1
+    while it <= tol.max_iterations:
+        outcome, c, z, it = fixed_point(
+            energy, omega, c, k, mw2, mw2 * amplitude, laws, tol.damping_rtol,
+            tol.min_amplitude_m, *caps, it, tol.max_iterations, 2.0,
+        )  # fmt: skip
+        if outcome == _DAMPING_CAPPED:
             return math.inf, k, it, "damping cap"
-        if abs(z) <= floor:
+        if outcome == _AMPLITUDE_FLOOR:
             return math.inf, k, it, "amplitude floor"
-        if d_cap is not None and d >= d_cap:
+        if outcome == _DENOMINATOR_CAPPED:
             return math.inf, k, it, "denominator cap"
-        if not converged_c:
-            continue
+        if outcome == _NO_FIXED_POINT:
+            break
         if not terms.air_on:
             return c, k, it, "converged"
         if z >= terms.exhaustion_travel_m:
@@ -985,6 +1068,7 @@ def _harmonic_iteration(
         k = float(stiffness(z, terms))
         if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
             return c, k, it, "converged"
+        it += 1
     return c, k, tol.max_iterations, "max iterations"
 
 

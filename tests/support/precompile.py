@@ -21,7 +21,7 @@ import numpy as np
 def _listing_harmonic() -> None:
     from suspension_lib.model import harmonic
     from suspension_lib.params import ParameterSet
-    from suspension_lib.stochastic import montecarlo, spectra
+    from suspension_lib.stochastic import linearization, montecarlo, spectra
 
     optf = ParameterSet.load("optf").system
     for stick in ("thesis", "karnopp"):
@@ -32,6 +32,7 @@ def _listing_harmonic() -> None:
     if spectrum is not None:
         stochastic = ParameterSet.load("stochastic").system
         montecarlo.monte_carlo(stochastic, spectrum, n_seeds=1, duration_s=0.2, transient_s=0.1)
+        linearization.linearize(stochastic, spectrum, "DHLFM")  # the compiled fixed point
 
 
 def _listing_steps() -> None:
