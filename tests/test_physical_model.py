@@ -7,6 +7,7 @@ Each test names the solution it checks against; tolerances are scaled to the sol
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -302,10 +303,11 @@ def test_physical_parameters_are_parsed_once_per_version_of_the_file(tmp_path, m
     an edited file is read again."""
     import shutil
 
-    from suspension_lib._resources import data_dir
+    from suspension_lib._resources import DATA_DIR_ENV, data_dir
 
     shutil.copytree(data_dir() / "physical", tmp_path / "physical")
-    monkeypatch.setattr(physical, "data_dir", lambda: tmp_path)
+    physical.load_physical()  # the bundled files' paths are known before the override
+    monkeypatch.setenv(DATA_DIR_ENV, str(tmp_path))
     parsed = []
     real = physical.load_yaml
     monkeypatch.setattr(physical, "load_yaml", lambda text: parsed.append(1) or real(text))
@@ -319,3 +321,19 @@ def test_physical_parameters_are_parsed_once_per_version_of_the_file(tmp_path, m
     assert physical.load_physical().stop_stiffness_N_per_m == 2.0e8
     assert len(parsed) == len(physical.PHYSICAL_FILES) + 1
     physical._read_parameters.cache_clear()
+
+
+def test_sags_are_solved_once_per_design_and_are_the_fresh_solves():
+    optf = ParameterSet.load("optf").system
+    heavy = dataclasses.replace(optf, mass_kg=optf.mass_kg * 1.2)
+    physical._SAGS.clear()
+    first = [physical.static_sag_m(s) for s in (optf, heavy)]
+    assert len(physical._SAGS) == 2 and first[1] > first[0]
+    assert [physical.static_sag_m(s) for s in (optf, heavy)] == first
+    assert len(physical._SAGS) == 2
+    phys = physical.load_physical()
+    for s, sag in zip((optf, heavy), first, strict=True):
+        weight = s.mass_kg * phys.gravity_m_per_s2
+        fresh = physical._solve_sag(s.as_array(), physical.physical_vector(phys), weight,
+                                    s.max_travel_m)  # fmt: skip
+        assert fresh == sag

@@ -48,13 +48,14 @@ the same conditions).
 from __future__ import annotations
 
 import functools
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from suspension_lib._resources import data_dir, load_yaml
+from suspension_lib._resources import DATA_DIR_ENV, data_dir, load_yaml
 from suspension_lib._roots import brentq
 from suspension_lib.model import MODELS
 from suspension_lib.model.forces import (
@@ -130,9 +131,10 @@ def _load_parameters(names: Sequence[str]) -> tuple[dict[str, float], dict[str, 
     """Values and sources of the ``parameters`` of some ``data/physical/NAME.yaml`` files."""
     values: dict[str, float] = {}
     sources: dict[str, str] = {}
+    folder = os.environ.get(DATA_DIR_ENV)
     for name in names:
-        path = data_dir() / "physical" / f"{name}.yaml"
-        stat = path.stat()
+        path = _parameter_file(folder, name)
+        stat = os.stat(path)
         file_values, file_sources = _read_parameters(path, stat.st_mtime_ns, stat.st_size)
         values.update(file_values)
         sources.update(file_sources)
@@ -140,8 +142,15 @@ def _load_parameters(names: Sequence[str]) -> tuple[dict[str, float], dict[str, 
 
 
 @functools.lru_cache(maxsize=32)
+def _parameter_file(data_dir_env: str | None, name: str) -> str:
+    """Path of ``data/physical/NAME.yaml`` under the data folder :data:`DATA_DIR_ENV` names
+    (its value is part of the key; the paths are built once, not at every evaluation)."""
+    return str(data_dir() / "physical" / f"{name}.yaml")
+
+
+@functools.lru_cache(maxsize=32)
 def _read_parameters(
-    path: Path, mtime_ns: int, size: int
+    path: str, mtime_ns: int, size: int
 ) -> tuple[dict[str, float], dict[str, str]]:
     """One file's values and sources, parsed once per version of the file (its modification
     time and size are part of the key). The objectives of the physical design problems load
@@ -149,7 +158,7 @@ def _read_parameters(
     some 15 000 times (issue #15). Callers copy the dicts (:func:`_load_parameters`)."""
     values: dict[str, float] = {}
     sources: dict[str, str] = {}
-    doc = load_yaml(path.read_text(encoding="utf-8"))
+    doc = load_yaml(Path(path).read_text(encoding="utf-8"))
     for key, entry in doc["parameters"].items():
         values[key] = float(entry["value"])
         sources[key] = " ".join(str(entry.get("source", "")).split())
@@ -312,15 +321,32 @@ def static_sag_m(system: SystemParams, phys: PhysicalParams | None = None) -> fl
     p = system.as_array()
     q = physical_vector(phys)
     weight = system.mass_kg * phys.gravity_m_per_s2
+    key = (p.tobytes(), q.tobytes(), weight, system.max_travel_m)
+    if key not in _SAGS:
+        if len(_SAGS) >= _SAGS_KEPT:
+            _SAGS.clear()
+        _SAGS[key] = _solve_sag(p, q, weight, system.max_travel_m)
+    return _SAGS[key]
+
+
+#: Sags already solved, by the parameter vectors, the weight and the travel (the physical
+#: objectives ask for the same design's sag three or four times: the ride height, the steady
+#: states, the velocity steps; issue #15). A pure function of the key, so bit-identical.
+_SAGS: dict[tuple[bytes, bytes, float, float], float] = {}
+_SAGS_KEPT = 4096
+
+
+def _solve_sag(p: np.ndarray, q: np.ndarray, weight: float, max_travel_m: float) -> float:
+    """The root of :func:`static_sag_m` (Brent, to 1e-13 m)."""
 
     def residual(z: float) -> float:
         return float(static_spring_force(p, z) + stop_force(p, q, z, 0.0)) - weight
 
     if residual(0.0) >= 0.0:
         return 0.0
-    hi = system.max_travel_m
+    hi = max_travel_m
     while residual(hi) < 0.0:
-        hi = hi + 0.01 * system.max_travel_m
+        hi = hi + 0.01 * max_travel_m
     return float(brentq(residual, 0.0, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
 
 
