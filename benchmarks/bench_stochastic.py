@@ -1,4 +1,4 @@
-"""Benchmark of chapter 7's stochastic linearization: the damping laws' plain-float path.
+"""Benchmark of chapter 7's stochastic linearization: the harmonic iterations' paths.
 
 Usage::
 
@@ -12,10 +12,17 @@ Times, round-robin, ``--repeats`` runs each after a warm-up, two workloads of ch
 - ``optimize``: Table 7.4's five-factor DHLFM optimization (Hooke-Jeeves + random search,
   ``--max-nfev`` evaluations per pattern search; chapter 7 runs it with 1500).
 
-Each with the damping laws' plain-float path (``float``, the library since issue #15) and with
-the array path for every call (``array``, the baseline: the laws as they were, NumPy scalars
-under ``errstate`` per call; the path is switched off by patching ``linearization._plain``).
-It prints the medians, their ratio, and whether both paths gave bit-identical results.
+Each on three paths of the damping laws and the iterations' damping fixed point:
+
+- ``array`` (the first baseline: the laws as they were before issue #15, NumPy scalars under
+  ``errstate`` at every call, in the Python loop);
+- ``float`` (the second baseline: the laws in Python floats, in the Python loop; the library
+  from the first #15 change to the compiled loop): the fixed point
+  ``linearization._damping_fixed_point`` run by Python with Python's ``x ** y``;
+- ``compiled`` (the library: that loop compiled by numba).
+
+It prints the medians, the ratios against both baselines, and whether the three paths gave
+bit-identical results.
 """
 
 from __future__ import annotations
@@ -33,19 +40,40 @@ from suspension_lib import params
 from suspension_lib.stochastic import linearization, spectra
 from suspension_lib.stochastic import problem as stochastic_problem
 
-PATHS = ("array", "float")
+PATHS = ("array", "float", "compiled")
+
+
+def _array_force_law(v, quadratic, coulomb, laminar):
+    with np.errstate(divide="ignore"):
+        return float(linearization._force_law(np.asarray(v, float), quadratic, coulomb, laminar))
+
+
+def _array_energy_law(w, z, quadratic, coulomb, laminar):
+    with np.errstate(divide="ignore"):
+        law = linearization._energy_law
+        return float(law(np.asarray(w, float), np.asarray(z, float), quadratic, coulomb, laminar))
 
 
 @contextmanager
 def damping_path(name: str):
-    """The damping laws' path: ``float`` (the library's) or ``array`` (every call as arrays)."""
-    plain = linearization._plain
+    """The path: ``compiled`` (the library's), ``float`` or ``array`` (module docstring)."""
+    names = ("_plain", "_fixed_point", "_c_pow", "_force_law_compiled", "_energy_law_compiled")
+    saved = {k: getattr(linearization, k) for k in names}
+    if name != "compiled":
+        linearization._fixed_point()  # compiled once, then bypassed
+        linearization._fixed_point = lambda: linearization._damping_fixed_point
+        linearization._c_pow = lambda x, y: x**y
+        linearization._force_law_compiled = linearization._force_law
+        linearization._energy_law_compiled = linearization._energy_law
     if name == "array":
         linearization._plain = lambda a, b: False
+        linearization._force_law_compiled = _array_force_law
+        linearization._energy_law_compiled = _array_energy_law
     try:
         yield
     finally:
-        linearization._plain = plain
+        for k, v in saved.items():
+            setattr(linearization, k, v)
 
 
 def workloads(max_nfev: int) -> dict:
@@ -92,15 +120,20 @@ def main(argv: list[str] | None = None) -> int:
     report = {"repeats": args.repeats, "max_nfev": args.max_nfev, "workloads": {}}
     for w in loads:
         med = {p: statistics.median(times[(w, p)]) for p in PATHS}
-        same = bool(np.array_equal(results[(w, "array")], results[(w, "float")], equal_nan=True))
+        same = all(
+            np.array_equal(results[(w, "compiled")], results[(w, p)], equal_nan=True) for p in PATHS
+        )
         report["workloads"][w] = {
             "median_s": med,
-            "ratio": med["array"] / med["float"],
-            "bit_identical": same,
+            "ratio_vs_array": med["array"] / med["compiled"],
+            "ratio_vs_float": med["float"] / med["compiled"],
+            "bit_identical": bool(same),
         }
         print(
-            f"{w:<10} array (baseline) {med['array']:.3f} s, float {med['float']:.3f} s: "
-            f"{med['array'] / med['float']:.1f}x; results bit-identical: {same}"
+            f"{w:<10} array (baseline) {med['array']:.3f} s, float (baseline) "
+            f"{med['float']:.3f} s, compiled {med['compiled']:.3f} s: "
+            f"{med['array'] / med['compiled']:.1f}x and {med['float'] / med['compiled']:.1f}x; "
+            f"results bit-identical: {same}"
         )
     if args.json is not None:
         args.json.write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
