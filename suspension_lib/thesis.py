@@ -7,10 +7,12 @@ recorded in ``data/thesis/ocr_corrections.csv``.
 from __future__ import annotations
 
 from pathlib import Path
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any
 
 from suspension_lib._resources import data_dir
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 TABLES: tuple[str, ...] = ("3.1", "3.2", "6.1", "6.2", "6.3", "7.1", "7.2", "7.3", "7.4")
 """Ids of the tables available through :func:`load_table`."""
@@ -18,6 +20,13 @@ TABLES: tuple[str, ...] = ("3.1", "3.2", "6.1", "6.2", "6.3", "7.1", "7.2", "7.3
 
 def _thesis_dir() -> Path:
     return data_dir() / "thesis"
+
+
+def _read_csv(path: Path, **options: Any) -> pd.DataFrame:
+    """``pandas.read_csv``, pandas imported here (0.3 s: not at the start of every command)."""
+    import pandas as pd
+
+    return pd.read_csv(path, **options)
 
 
 def _check_id(table_id: str) -> None:
@@ -56,7 +65,7 @@ def load_table(table_id: str) -> pd.DataFrame:
     KeyError: "unknown thesis table '9.9'; valid ids: 3.1, 3.2, 6.1, 6.2, 6.3, 7.1, 7.2, ...
     """
     _check_id(table_id)
-    return pd.read_csv(_thesis_dir() / f"table_{table_id.replace('.', '_')}.csv")
+    return _read_csv(_thesis_dir() / f"table_{table_id.replace('.', '_')}.csv")
 
 
 def corrections(table_id: str | None = None) -> pd.DataFrame:
@@ -88,7 +97,7 @@ def corrections(table_id: str | None = None) -> pd.DataFrame:
     >>> set(c["confidence"]) <= {"high", "medium", "uncertain"}
     True
     """
-    df = pd.read_csv(_thesis_dir() / "ocr_corrections.csv", dtype=str, keep_default_na=False)
+    df = _read_csv(_thesis_dir() / "ocr_corrections.csv", dtype=str, keep_default_na=False)
     if table_id is None:
         return df
     _check_id(table_id)
@@ -114,7 +123,7 @@ def claim_value(claim_id: str) -> float:
     >>> thesis.claim_value("hydraulic_stop_velocity")
     2.8
     """
-    df = pd.read_csv(_thesis_dir() / "claims.csv")
+    df = _read_csv(_thesis_dir() / "claims.csv")
     rows = df[df["id"] == claim_id]
     if rows.empty:
         raise KeyError(f"unknown thesis claim {claim_id!r}; known: {', '.join(df['id'])}")
@@ -177,7 +186,7 @@ def claims() -> pd.DataFrame:
 
 def _read_claims_csv() -> pd.DataFrame:
     """``claims.csv`` as pandas reads it; :func:`claims` gives the columns their types."""
-    return pd.read_csv(_thesis_dir() / "claims.csv")
+    return _read_csv(_thesis_dir() / "claims.csv")
 
 
 def best_methods(spectrum: str, column: str = "best") -> dict[str, str]:
@@ -213,7 +222,7 @@ def best_methods(spectrum: str, column: str = "best") -> dict[str, str]:
     >>> set(thesis.best_methods("field", "close").values())
     {'DHLEM'}
     """
-    df = pd.read_csv(_thesis_dir() / "best_methods.csv", dtype=str, keep_default_na=False)
+    df = _read_csv(_thesis_dir() / "best_methods.csv", dtype=str, keep_default_na=False)
     if column not in ("best", "close"):
         raise KeyError(f"unknown column {column!r}; valid: best, close")
     rows = df[df["spectrum"] == spectrum]
@@ -241,7 +250,7 @@ def frequency_range(name: str) -> tuple[float, float]:
     >>> thesis.frequency_range("low"), thesis.frequency_range("coulomb_dominant")
     ((0.0, 4.0), (3.0, 10.0))
     """
-    df = pd.read_csv(_thesis_dir() / "frequency_ranges.csv", dtype=str, keep_default_na=False)
+    df = _read_csv(_thesis_dir() / "frequency_ranges.csv", dtype=str, keep_default_na=False)
     rows = df[df["range"] == name]
     if rows.empty:
         raise KeyError(f"unknown range {name!r}; known: {', '.join(df['range'])}")

@@ -202,3 +202,21 @@ def test_book_chapters_option_refuses_an_unknown_chapter():
         "suspension: error: --chapters: ch9: unknown chapter; chapters: "
         + ", ".join(c.key for c in chapters.CHAPTERS)
     ]
+
+
+@pytest.mark.parametrize("key", [c.key for c in chapters.available()])
+def test_notebook_parameters_are_papermills(key):
+    """The parameters the CLI checks are those papermill finds and injects into."""
+    import ast
+
+    import papermill
+
+    chapter = chapters.get(key)
+    theirs = {}
+    for name, spec in papermill.inspect_notebook(str(chapter.source)).items():
+        try:
+            theirs[name] = ast.literal_eval(spec["default"])
+        except (ValueError, SyntaxError):
+            theirs[name] = spec["default"]
+    ours = chapters.notebook_parameters(chapter)
+    assert list(ours) == list(theirs) and ours == theirs

@@ -96,6 +96,11 @@ def source_digest(chapter: Chapter) -> str:
 def notebook_parameters(chapter: Chapter) -> dict[str, Any]:
     """The chapter's parameters (the cell tagged ``parameters``): name → default value.
 
+    The cell's top-level assignments, read with :mod:`ast`: a literal default as its value,
+    any other as its source text. The same as ``papermill.inspect_notebook`` gives for every
+    chapter (``tests/test_runs.py`` checks it), without importing papermill (0.45 s of every
+    ``suspension run`` before its input is checked).
+
     Examples
     --------
     >>> from suspension_lib.reproduction import chapters
@@ -103,17 +108,27 @@ def notebook_parameters(chapter: Chapter) -> dict[str, Any]:
     >>> defaults["param_sets"], defaults["travel_max_mm"]
     (['optf', 'optt', 'stochastic', 'existing_design'], 330.0)
     """
-    import papermill
+    import ast
 
-    info = papermill.inspect_notebook(str(chapter.source))
+    nb = json.loads(chapter.source.read_text(encoding="utf-8"))
+    cells = [c for c in nb["cells"] if "parameters" in c.get("metadata", {}).get("tags", [])]
     out: dict[str, Any] = {}
-    for name, spec in info.items():
+    if not cells:
+        return out
+    source = "".join(cells[0]["source"])
+    for node in ast.parse(source).body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1:
+            target, value = node.targets[0], node.value
+        elif isinstance(node, ast.AnnAssign) and node.value is not None:
+            target, value = node.target, node.value
+        else:
+            continue
+        if not isinstance(target, ast.Name):
+            continue
         try:
-            import ast
-
-            out[name] = ast.literal_eval(spec["default"])
-        except (ValueError, SyntaxError):
-            out[name] = spec["default"]
+            out[target.id] = ast.literal_eval(value)
+        except ValueError:
+            out[target.id] = ast.get_source_segment(source, value)
     return out
 
 
