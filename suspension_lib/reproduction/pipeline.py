@@ -334,7 +334,9 @@ def write_scorecard() -> Path:
     'scorecard.md'
     """
     path = book_dir() / "scorecard.md"
-    path.write_text(render_markdown(results_dir()), encoding="utf-8")
+    text = render_markdown(results_dir())
+    if not path.is_file() or path.read_text(encoding="utf-8") != text:
+        path.write_text(text, encoding="utf-8")  # unchanged: no rebuild of the page
     return path
 
 
