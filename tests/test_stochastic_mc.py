@@ -156,3 +156,38 @@ def test_cases_share_the_input_records_and_the_shared_values_are_recomputable(mo
             base.acceleration(t), montecarlo.DEFAULT_STEP_S, field.frequencies_hz
         )
         assert np.array_equal(a.input_ms_samples[r], fresh)
+
+
+def test_base_motion_table_is_the_sum_of_cosines_and_is_shared_by_the_cases(monkeypatch):
+    """The integrator's base motion (_base_table) is the sum of cosines of the realization
+    in Python floats, term by term, to the bit; a second case on the same realization reads
+    the same table (_BASE_TABLES), and its response is the one of a fresh table."""
+    import math
+
+    field = spectra.load("field")
+    base = montecarlo.random_base(field, np.random.default_rng(7), subdivisions=2, jitter=True)
+    amp, omega, phase = base.acceleration_amplitudes_m_per_s2, base.omega_rad_per_s, base.phases_rad
+    h, n = 5e-4, 60
+
+    def summed(t: float) -> tuple[float, float]:
+        ydd = yd = 0.0
+        for a, w, ph in zip(amp.tolist(), omega.tolist(), phase.tolist(), strict=True):
+            ydd += a * math.cos(w * t + ph)
+            yd += a / w * math.sin(w * t + ph)
+        return ydd, yd
+
+    ydd0, yd0, tab = montecarlo._base_table(amp, omega, phase, h, n)
+    assert (ydd0, yd0) == summed(0.0)
+    for k in (0, 1, 17, n - 1):
+        assert (tab[k, 0], tab[k, 1]) == summed(k * h + 0.5 * h)
+        assert (tab[k, 2], tab[k, 3]) == summed(k * h + h)
+    monkeypatch.setattr(montecarlo, "_BASE_TABLES", {})
+    system = ParameterSet.load("stochastic").system
+    first = montecarlo.simulate(system, base, 0.5, 0.1)
+    table = next(iter(montecarlo._BASE_TABLES.values()))[2]
+    other = montecarlo.simulate(system.replace(mass_kg=30.0), base, 0.5, 0.1)
+    assert len(montecarlo._BASE_TABLES) == 1 and not np.array_equal(first[0], other[0])
+    monkeypatch.setattr(montecarlo, "_BASE_TABLES", {})
+    again = montecarlo.simulate(system.replace(mass_kg=30.0), base, 0.5, 0.1)
+    assert next(iter(montecarlo._BASE_TABLES.values()))[2] is not table
+    assert all(np.array_equal(x, y) for x, y in zip(other, again, strict=True))

@@ -210,22 +210,33 @@ def _base_motion(amp, omega, phase, t):
 
 
 @njit_cached()
-def _integrate(p, amp, omega, phase, h, n_skip, n_rec):  # pragma: no cover - compiled
-    """RK4 from z = ż = 0; records ẍ and z at every step after ``n_skip`` steps."""
+def _base_table(amp, omega, phase, h, n):  # pragma: no cover - compiled
+    """The base motion the integrator reads: ÿ and ẏ at t = 0, and at the middle and the end
+    of each of n steps (row k: ÿ(t + h/2), ẏ(t + h/2), ÿ(t + h), ẏ(t + h), t = k h)."""
+    tab = np.empty((n, 4))
+    for k in range(n):
+        t = k * h
+        tab[k, 0], tab[k, 1] = _base_motion(amp, omega, phase, t + 0.5 * h)
+        tab[k, 2], tab[k, 3] = _base_motion(amp, omega, phase, t + h)
+    ydd0, yd0 = _base_motion(amp, omega, phase, 0.0)
+    return ydd0, yd0, tab
+
+
+@njit_cached()
+def _integrate(p, ydd0, yd0, tab, h, n_skip, n_rec):  # pragma: no cover - compiled
+    """RK4 from z = ż = 0 on the base motion ``tab`` of :func:`_base_table`; records ẍ and z
+    at every step after ``n_skip`` steps."""
     xdd = np.empty(n_rec)
     zz = np.empty(n_rec)
     z = 0.0
     zd = 0.0
-    ydd0, yd0 = _base_motion(amp, omega, phase, 0.0)
     stop = stop_engaged(p, z)
     a = _accel(p, MODE_THESIS, 0.0, stop, z, zd, ydd0, yd0)
     for n in range(n_skip + n_rec):
         if n >= n_skip:
             xdd[n - n_skip] = a + ydd0
             zz[n - n_skip] = z
-        t = n * h
-        yddm, ydm = _base_motion(amp, omega, phase, t + 0.5 * h)
-        ydde, yde = _base_motion(amp, omega, phase, t + h)
+        yddm, ydm, ydde, yde = tab[n, 0], tab[n, 1], tab[n, 2], tab[n, 3]
         z, zd, a = _rk4(p, MODE_THESIS, 0.0, stop, z, zd, a, h, yddm, ydm, ydde, yde)
         now = stop_engaged(p, z)
         if now != stop:
@@ -233,6 +244,31 @@ def _integrate(p, amp, omega, phase, h, n_skip, n_rec):  # pragma: no cover - co
             a = _accel(p, MODE_THESIS, 0.0, stop, z, zd, ydde, yde)
         ydd0 = ydde
     return xdd, zz
+
+
+#: Base-motion tables by their realization (issue #15). The sum of cosines of the base motion
+#: is 93 % of a simulation, and it does not depend on the system: chapter 7 runs its four
+#: nonlinearity cases on the same realizations, so each table is computed once and read by
+#: the four. Keyed by the sub-lines' amplitudes, frequencies and phases, the step and the
+#: number of steps; at most _BASE_TABLES_BYTES are kept (beyond, the cache starts afresh).
+_BASE_TABLES: dict[tuple, tuple[float, float, np.ndarray]] = {}
+_BASE_TABLES_BYTES = 256 * 2**20
+
+
+def _base_motion_table(base: RandomBase, h: float, n: int) -> tuple[float, float, np.ndarray]:
+    """:func:`_base_table` of ``base``, once per realization (:data:`_BASE_TABLES`)."""
+    amp = np.ascontiguousarray(base.acceleration_amplitudes_m_per_s2, dtype=float)
+    omega = np.ascontiguousarray(base.omega_rad_per_s, dtype=float)
+    phase = np.ascontiguousarray(base.phases_rad, dtype=float)
+    key = (amp.tobytes(), omega.tobytes(), phase.tobytes(), h, n)
+    if key not in _BASE_TABLES:
+        table = _base_table(amp, omega, phase, h, n)
+        kept = sum(t[2].nbytes for t in _BASE_TABLES.values())
+        if kept + table[2].nbytes > _BASE_TABLES_BYTES:
+            _BASE_TABLES.clear()
+        table[2].flags.writeable = False
+        _BASE_TABLES[key] = table
+    return _BASE_TABLES[key]
 
 
 def simulate(
@@ -277,15 +313,8 @@ def simulate(
         raise ParameterError(f"transient_s: must be finite and >= 0 (got {transient_s})")
     n_rec = int(round(duration_s / step_s))
     n_skip = int(round(transient_s / step_s))
-    return _integrate(
-        params.as_array(),
-        np.ascontiguousarray(base.acceleration_amplitudes_m_per_s2),
-        np.ascontiguousarray(base.omega_rad_per_s),
-        np.ascontiguousarray(base.phases_rad),
-        float(step_s),
-        n_skip,
-        n_rec,
-    )
+    ydd0, yd0, tab = _base_motion_table(base, float(step_s), n_skip + n_rec)
+    return _integrate(params.as_array(), ydd0, yd0, tab, float(step_s), n_skip, n_rec)
 
 
 # --- estimator --------------------------------------------------------------------------
