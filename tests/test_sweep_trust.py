@@ -305,7 +305,7 @@ def closed_port() -> int:
 
 
 def test_no_scheduler_exits_1_and_writes_nothing(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(executor, "SCHEDULER_TIMEOUT_S", 2.0)
+    monkeypatch.setattr(executor, "SCHEDULER_TIMEOUT_S", 0.5)  # nothing listens: refused
     out = tmp_path / "lost.csv"
     argv = ["optf", "--objective", "static", "--vary", "k=0.5:1.5:3", "--out", str(out)]
     start = time.perf_counter()
