@@ -23,12 +23,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import statistics
-import time
 from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
+from _round_robin import round_robin  # benchmarks/ is on sys.path (run as a script)
 from scipy import optimize
 
 from suspension_lib import params
@@ -88,22 +87,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     loads = workloads()
-    times = {(w, p): [] for w in loads for p in PATHS}
-    results = {}
-    for w, fn in loads.items():
-        for p in PATHS:  # warm-up, and the results compared
-            with root_finder(p):
-                results[(w, p)] = fn()
-    for _ in range(args.repeats):
-        for w, fn in loads.items():
-            for p in PATHS:
-                with root_finder(p):
-                    t0 = time.perf_counter()
-                    fn()
-                    times[(w, p)].append(time.perf_counter() - t0)
+    results, medians = round_robin(loads, PATHS, root_finder, args.repeats)
     report = {"repeats": args.repeats, "workloads": {}}
     for w in loads:
-        med = {p: statistics.median(times[(w, p)]) for p in PATHS}
+        med = medians[w]
         same = bool(np.array_equal(results[(w, "scipy")], results[(w, "ours")], equal_nan=True))
         report["workloads"][w] = {
             "median_s": med,

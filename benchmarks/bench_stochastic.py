@@ -29,12 +29,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
-import time
 from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
+from _round_robin import round_robin  # benchmarks/ is on sys.path (run as a script)
 
 from suspension_lib import params
 from suspension_lib.stochastic import linearization, spectra
@@ -104,22 +103,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
     loads = workloads(args.max_nfev)
-    times = {(w, p): [] for w in loads for p in PATHS}
-    results = {}
-    for w, fn in loads.items():
-        for p in PATHS:  # warm-up, and the results compared
-            with damping_path(p):
-                results[(w, p)] = fn()
-    for _ in range(args.repeats):
-        for w, fn in loads.items():
-            for p in PATHS:
-                with damping_path(p):
-                    t0 = time.perf_counter()
-                    fn()
-                    times[(w, p)].append(time.perf_counter() - t0)
+    results, medians = round_robin(loads, PATHS, damping_path, args.repeats)
     report = {"repeats": args.repeats, "max_nfev": args.max_nfev, "workloads": {}}
     for w in loads:
-        med = {p: statistics.median(times[(w, p)]) for p in PATHS}
+        med = medians[w]
         same = all(
             np.array_equal(results[(w, "compiled")], results[(w, p)], equal_nan=True) for p in PATHS
         )
