@@ -208,6 +208,41 @@ def test_simulation_conserves_volume_at_every_step():
     assert np.all(x["u4"][result.zdot < 0] == 0)  # and is shut while extending
 
 
+@pytest.mark.parametrize(("frequency_hz", "start"), [(0.5, (0.0, 0.0, 0.0, 0.0)),
+                                                 (5.0, (0.0, 0.0, 0.0, 0.0)),
+                                                 (12.0, (2e-4, 0.05, 1e-4, -0.02))])  # fmt: skip
+def test_compiled_time_loop_is_the_python_loop_with_scipys_brentq(frequency_hz, start, monkeypatch):
+    """The compiled loop of simulate() (its Brent written out from SciPy's C code) against the
+    same loop run by Python with scipy.optimize.brentq on the Python functions: every row, to
+    the bit, over strokes that open and shut both valves (and from a moving valve)."""
+    from scipy import optimize
+
+    omega = 2 * math.pi * frequency_hz
+    t = np.linspace(0.0, 1.0 / frequency_hz, 401)
+    zdot = 0.0127 * omega * np.cos(omega * t)
+    valves = (shock._valve_dynamics(SHOCK.valve(3)), shock._valve_dynamics(SHOCK.valve(4)))
+    args = (shock._constants(SHOCK), *valves, SHOCK.annulus_area_m2, t, zdot, start,
+            shock.BALANCE_XTOL_PA, shock.BALANCE_RTOL, 2.0)  # fmt: skip
+    compiled, outcome, _ = shock._simulate_kernel()(*args)
+    assert outcome == shock._BALANCE_OK
+    assert (compiled[2].max() > 0.0) == (frequency_hz > 1.0)  # valve 4 opens but at 0.5 Hz
+
+    def scipy_root(c, v3, v4, lifts, dt, q, xtol, rtol, maxiter, two):
+        if q == 0.0:
+            return 0.0, shock._BALANCE_OK
+        lo, hi = shock._bracket_at(c, q, two)
+        f = lambda x: shock._balance(x, c, v3, v4, lifts, dt, q)  # noqa: E731
+        return optimize.brentq(f, lo, hi, xtol=xtol, rtol=rtol, maxiter=maxiter), 0
+
+    for name, python in (("_flows_jit", shock._flows_at), ("_total_jit", shock._total),
+                         ("_valve_step_jit", shock._valve_step), ("_root_jit", scipy_root),
+                         ("_bracket_jit", shock._bracket_at)):  # fmt: skip
+        monkeypatch.setattr(shock, name, python)
+    expected, outcome, _ = shock._simulate_loop(*args)
+    assert outcome == shock._BALANCE_OK
+    assert compiled.tobytes() == expected.tobytes()
+
+
 def test_one_cycle_is_the_steady_cycle():
     one = rig.stroke_shock(SHOCK, 0.0127, 5.0, max_step_s=FAST)
     two = rig.stroke_shock(SHOCK, 0.0127, 5.0, max_step_s=FAST, cycles=2)

@@ -20,9 +20,10 @@ Model
 * A laminar leakage past the piston band, ``Q_leak = G_leak Δp`` (assumed small; it makes the
   flow balance smooth at ``Δp = 0``).
 * Flow balance (eq. 2.26) ``Q = Q1 + Q2 + Q3 + Q4 + Q_leak`` for ``Δp`` at every time step,
-  by bracketed root finding (:func:`scipy.optimize.brentq`): the sum is strictly increasing
-  in ``Δp``, also with the valve positions of the step, which are advanced by backward Euler
-  and so also increase with ``Δp``.
+  by bracketed root finding (Brent's method: :func:`scipy.optimize.brentq`, and in the
+  compiled time loop of :func:`simulate` SciPy's algorithm written out): the sum is strictly
+  increasing in ``Δp``, also with the valve positions of the step, which are advanced by
+  backward Euler and so also increase with ``Δp``.
 * Gas accumulator (eqs. 2.23–2.25): ``F = Δp (A_p − A_r) + [MRT/(V0 − A_r z) − p_at] A_r``.
   In extension only orifice 1 (and the leakage) carry the flow, which gives eq. 2.24.
 """
@@ -171,9 +172,18 @@ class ShockParams(DamperParams):
 # --- flows and pressure ------------------------------------------------------------------------
 
 
-def _sqrt_term(p: ShockParams, dp: float) -> float:
-    """``C_d √(2|Δp|/ρ)``, m/s."""
-    return p.discharge_coefficient * math.sqrt(2.0 * abs(dp) / p.density_kg_per_m3)
+def _constants(p: ShockParams) -> tuple[float, float, float, float, float, float, float]:
+    """The flow laws' data as a tuple (C_d, ρ, Â1*, Â2*, d3, d4, G_leak), SI: what
+    :func:`_flows_at` and :func:`_bracket_at` read, in Python and in the compiled loop."""
+    return (
+        p.discharge_coefficient,
+        p.density_kg_per_m3,
+        p.orifice_1_area_m2,
+        p.orifice_2_area_m2,
+        p.valve3_orifice_diameter_m,
+        p.valve4_orifice_diameter_m,
+        p.leakage_conductance_m3_per_Pa_s,
+    )
 
 
 def orifice_flows(p: ShockParams, dp: float, u3: float = 0.0, u4: float = 0.0) -> dict[str, float]:
@@ -201,27 +211,25 @@ def orifice_flows(p: ShockParams, dp: float, u3: float = 0.0, u4: float = 0.0) -
 def _flows(
     p: ShockParams, dp: float, u3: float, u4: float
 ) -> tuple[float, float, float, float, float]:
-    """(Q1, Q2, Q3, Q4, Q_leak) of :func:`orifice_flows` as a tuple, m³/s (the solvers call
-    it millions of times per chapter: no dict per call)."""
-    s = _sqrt_term(p, dp)
-    q1 = math.copysign(p.orifice_1_area_m2 * s, dp)
+    """(Q1, Q2, Q3, Q4, Q_leak) of :func:`orifice_flows` as a tuple, m³/s."""
+    return _flows_at(_constants(p), dp, u3, u4)
+
+
+def _flows_at(
+    c: tuple[float, float, float, float, float, float, float], dp: float, u3: float, u4: float
+) -> tuple[float, float, float, float, float]:
+    """:func:`_flows` on the data :func:`_constants` (no attribute lookups: the solvers call
+    it millions of times; compiled as it is for :func:`simulate`)."""
+    cd, rho, a1, a2, d3, d4, leak = c
+    s = cd * math.sqrt(2.0 * abs(dp) / rho)  # C_d √(2|Δp|/ρ), m/s
+    q1 = math.copysign(a1 * s, dp)
     if dp > 0:
-        q2 = p.orifice_2_area_m2 * s
-        q3 = (
-            math.pi
-            * p.valve3_orifice_diameter_m
-            * min(max(u3, 0.0), p.valve3_orifice_diameter_m / 4)
-            * s
-        )
-        q4 = (
-            math.pi
-            * p.valve4_orifice_diameter_m
-            * min(max(u4, 0.0), p.valve4_orifice_diameter_m / 4)
-            * s
-        )
+        q2 = a2 * s
+        q3 = math.pi * d3 * min(max(u3, 0.0), d3 / 4) * s
+        q4 = math.pi * d4 * min(max(u4, 0.0), d4 / 4) * s
     else:
         q2 = q3 = q4 = 0.0
-    ql = p.leakage_conductance_m3_per_Pa_s * dp
+    ql = leak * dp
     return q1, q2, q3, q4, ql
 
 
@@ -232,9 +240,19 @@ def _total(q: tuple[float, float, float, float, float]) -> float:
 
 def _bracket(p: ShockParams, q: float) -> tuple[float, float]:
     """Bracket of the flow-balance root for piston flow ``q`` (orifice 1 alone bounds it)."""
-    bound = 0.5 * p.density_kg_per_m3 * (q / (p.discharge_coefficient * p.orifice_1_area_m2)) ** 2
-    if p.leakage_conductance_m3_per_Pa_s > 0:
-        bound = min(bound, abs(q) / p.leakage_conductance_m3_per_Pa_s)
+    return _bracket_at(_constants(p), q, 2.0)
+
+
+def _bracket_at(
+    c: tuple[float, float, float, float, float, float, float], q: float, two: float
+) -> tuple[float, float]:
+    """:func:`_bracket` on the data :func:`_constants`; ``two`` is 2.0, passed at run time so
+    that compiled, ``x ** two`` is C's ``pow`` as Python's ``x ** 2`` is (not ``x * x``)."""
+    cd, rho, a1 = c[0], c[1], c[2]
+    leak = c[6]
+    bound = 0.5 * rho * (q / (cd * a1)) ** two
+    if leak > 0:
+        bound = min(bound, abs(q) / leak)
     bound = bound * (1.0 + 1e-9) + 1e-12
     return (0.0, bound) if q > 0 else (-bound, 0.0)
 
@@ -400,6 +418,159 @@ def _valve_step(
     return u_new, w_new
 
 
+# --- the compiled time loop ---------------------------------------------------------------
+#
+# simulate() solves a flow balance at every time step by Brent's method: 2.4 million balance
+# evaluations in chapter 3, each a few microseconds of Python (issue #15). The loop below is
+# compiled with numba. It evaluates the same functions (_flows_at, _total, _valve_step,
+# _bracket_at, compiled from their Python source) and finds the root by SciPy's algorithm
+# (scipy/optimize/Zeros/brentq.c, written out in _balance_root: the same iterates), so every
+# value is the one the Python loop gave, to the bit (tests/test_dampers.py compares them).
+
+_BALANCE_OK, _BALANCE_SIGN, _BALANCE_NAN, _BALANCE_NO_CONVERGENCE = range(4)
+_compiled_loop: Any = None
+# Set by _simulate_kernel() before it compiles the loop that calls them.
+_flows_jit: Any = None
+_total_jit: Any = None
+_valve_step_jit: Any = None
+_bracket_jit: Any = None
+_balance_jit: Any = None
+_root_jit: Any = None
+
+
+def _balance(x: float, c: Any, v3: Any, v4: Any, lifts: Any, dt: float, q: float) -> float:
+    """Net flow at ``Δp = x`` minus the piston's: the valves advanced from ``lifts`` (u3, w3,
+    u4, w4) over ``dt`` at that ``Δp`` (``dt = 0``: held at u3, u4), m³/s."""
+    if dt > 0.0:
+        a3 = _valve_step_jit(v3, lifts[0], lifts[1], x, dt)[0]
+        a4 = _valve_step_jit(v4, lifts[2], lifts[3], x, dt)[0]
+    else:
+        a3, a4 = lifts[0], lifts[2]
+    return _total_jit(_flows_jit(c, x, a3, a4)) - q
+
+
+def _balance_root(
+    c: Any, v3: Any, v4: Any, lifts: Any, dt: float, q: float, xtol: float, rtol: float,
+    maxiter: int, two: float,
+) -> tuple[float, int]:  # fmt: skip
+    """The root of :func:`_balance` in the bracket :func:`_bracket_at`, by SciPy's brentq
+    (its C code, statement for statement); returns (Δp, outcome)."""
+    if q == 0.0:
+        return 0.0, _BALANCE_OK
+    xpre, xcur = _bracket_jit(c, q, two)
+    xblk = 0.0
+    fblk = 0.0
+    spre = 0.0
+    scur = 0.0
+    fpre = _balance_jit(xpre, c, v3, v4, lifts, dt, q)
+    if fpre != fpre:
+        return xpre, _BALANCE_NAN
+    fcur = _balance_jit(xcur, c, v3, v4, lifts, dt, q)
+    if fcur != fcur:
+        return xcur, _BALANCE_NAN
+    if fpre == 0.0:
+        return xpre, _BALANCE_OK
+    if fcur == 0.0:
+        return xcur, _BALANCE_OK
+    if (fpre < 0.0 or (fpre == 0.0 and math.copysign(1.0, fpre) < 0.0)) == (
+        fcur < 0.0 or (fcur == 0.0 and math.copysign(1.0, fcur) < 0.0)
+    ):
+        return 0.0, _BALANCE_SIGN
+    for _ in range(maxiter):
+        if fpre != 0.0 and fcur != 0.0 and (math.copysign(1.0, fpre) != math.copysign(1.0, fcur)):
+            xblk = xpre
+            fblk = fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre = xcur
+            xcur = xblk
+            xblk = xpre
+            fpre = fcur
+            fcur = fblk
+            fblk = fpre
+        delta = (xtol + rtol * abs(xcur)) / 2
+        sbis = (xblk - xcur) / 2
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur, _BALANCE_OK
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)  # interpolate
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)  # extrapolate
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2 * abs(stry) < min(abs(spre), 3 * abs(sbis) - delta):
+                spre = scur  # a good short step
+                scur = stry
+            else:
+                spre = sbis  # bisect
+                scur = sbis
+        else:
+            spre = sbis  # bisect
+            scur = sbis
+        xpre = xcur
+        fpre = fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0 else -delta
+        fcur = _balance_jit(xcur, c, v3, v4, lifts, dt, q)
+        if fcur != fcur:
+            return xcur, _BALANCE_NAN
+    return xcur, _BALANCE_NO_CONVERGENCE
+
+
+def _simulate_loop(
+    c: Any, v3: Any, v4: Any, area: float, t: np.ndarray, zdot: np.ndarray, start: Any,
+    xtol: float, rtol: float, two: float,
+) -> tuple[np.ndarray, int, int]:  # fmt: skip
+    """The time loop of :func:`simulate`: rows Δp, u3, u4, v3, v4, Q1 … Q4, Q_leak; the
+    outcome and the step of the first failed root (else -1)."""
+    n = t.size
+    out = np.zeros((10, n))
+    u3, w3, u4, w4 = start
+    for i in range(n):
+        q = zdot[i] * area
+        if i == 0:
+            dp, outcome = _root_jit(c, v3, v4, (u3, w3, u4, w4), 0.0, q, xtol, rtol, 200, two)
+        else:
+            dt = t[i] - t[i - 1]
+            old = (u3, w3, u4, w4)
+            dp, outcome = _root_jit(c, v3, v4, old, dt, q, xtol, rtol, 200, two)
+            u3, w3 = _valve_step_jit(v3, old[0], old[1], dp, dt)
+            u4, w4 = _valve_step_jit(v4, old[2], old[3], dp, dt)
+        if outcome != _BALANCE_OK:
+            return out, outcome, i
+        q1, q2, q3, q4, ql = _flows_jit(c, dp, u3, u4)
+        out[0, i] = dp
+        out[1, i] = u3
+        out[2, i] = u4
+        out[3, i] = w3
+        out[4, i] = w4
+        out[5, i] = q1
+        out[6, i] = q2
+        out[7, i] = q3
+        out[8, i] = q4
+        out[9, i] = ql
+    return out, _BALANCE_OK, -1
+
+
+def _simulate_kernel() -> Any:
+    """:func:`_simulate_loop` compiled (numba, cached on disk; at the first simulation)."""
+    global _compiled_loop, _flows_jit, _total_jit, _valve_step_jit, _bracket_jit
+    global _balance_jit, _root_jit
+    if _compiled_loop is None:
+        import numba
+
+        jit = numba.njit(cache=True)
+        _flows_jit, _total_jit = jit(_flows_at), jit(_total)
+        _valve_step_jit, _bracket_jit = jit(_valve_step), jit(_bracket_at)
+        _balance_jit = jit(_balance)
+        _root_jit = jit(_balance_root)
+        _compiled_loop = jit(_simulate_loop)
+    return _compiled_loop
+
+
 def simulate(
     p: ShockParams,
     t: ArrayLike,
@@ -446,36 +617,21 @@ def simulate(
     if n > 1 and np.any(np.diff(t) <= 0):
         raise ValueError("t must be strictly increasing")
     valves = (_valve_dynamics(p.valve(3)), _valve_dynamics(p.valve(4)))
-    cols = {
-        k: np.zeros(n) for k in ("dp", "u3", "u4", "v3", "v4", "Q1", "Q2", "Q3", "Q4", "Q_leak")
-    }
-    u = list(u0)
-    w = list(v0)
     area = p.annulus_area_m2
-    for i in range(n):
-        q = zdot[i] * area
-        if i == 0:
-            dp = pressure_drop(p, zdot[i], u[0], u[1])
-        else:
-            dt = t[i] - t[i - 1]
-            uo, wo = tuple(u), tuple(w)
-
-            def balance(
-                x: float, uo: tuple = uo, wo: tuple = wo, dt: float = dt, q: float = q
-            ) -> float:
-                a3, _ = _valve_step(valves[0], uo[0], wo[0], x, dt)
-                a4, _ = _valve_step(valves[1], uo[1], wo[1], x, dt)
-                return _total(_flows(p, x, a3, a4)) - q
-
-            dp = _solve(balance, p, q)
-            u[0], w[0] = _valve_step(valves[0], uo[0], wo[0], dp, dt)
-            u[1], w[1] = _valve_step(valves[1], uo[1], wo[1], dp, dt)
-        flows = orifice_flows(p, dp, u[0], u[1])
-        cols["dp"][i] = dp
-        cols["u3"][i], cols["u4"][i] = u
-        cols["v3"][i], cols["v4"][i] = w
-        for key in ("Q1", "Q2", "Q3", "Q4", "Q_leak"):
-            cols[key][i] = flows[key]
+    start = (float(u0[0]), float(v0[0]), float(u0[1]), float(v0[1]))
+    out, outcome, at = _simulate_kernel()(
+        _constants(p), *valves, area, t, zdot, start, BALANCE_XTOL_PA, BALANCE_RTOL, 2.0
+    )
+    if outcome != _BALANCE_OK:
+        why = {
+            _BALANCE_SIGN: "f(a) and f(b) must have different signs",
+            _BALANCE_NAN: "the flow balance is NaN; solver cannot continue",
+            _BALANCE_NO_CONVERGENCE: "Failed to converge after 200 iterations",
+        }[outcome]
+        error = RuntimeError if outcome == _BALANCE_NO_CONVERGENCE else ValueError
+        raise error(f"shock flow balance at step {at} (t = {t[at]:.6g} s): {why}")
+    names = ("dp", "u3", "u4", "v3", "v4", "Q1", "Q2", "Q3", "Q4", "Q_leak")
+    cols = {name: out[k] for k, name in enumerate(names)}
     fk = np.asarray(gas_force(p, z), dtype=float) * np.ones(n)
     force = cols["dp"] * area + fk
     return ShockSimulation(

@@ -68,7 +68,15 @@ def _physical_steps() -> None:
         transient.velocity_step(optt, 2.0, model=model)
 
 
-PARTS = ((_physical_harmonic, _physical_steps), (_listing_steps, _listing_harmonic))
+def _shock() -> None:
+    from suspension_lib.dampers import shock
+
+    p = shock.ShockParams.load()
+    t = np.linspace(0.0, 0.01, 11)
+    shock.simulate(p, t, p.rig_mean_position_m + 0.3 * t, np.full_like(t, 0.3))
+
+
+PARTS = ((_physical_harmonic, _physical_steps, _shock), (_listing_steps, _listing_harmonic))
 """The workloads, one part per process (dealt round-robin): a model's entry points share
 their plain-njit helpers, which each process compiles for itself, so a model stays in one
 process. From an empty cache (2 cores): physical 58 s against listing 33 s; split across the
