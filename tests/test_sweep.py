@@ -209,11 +209,16 @@ def test_killed_worker_loses_nothing_and_the_sweep_completes(tmp_path):
         pids = client.run(os.getpid)
 
         def kill_one(done: int, total: int) -> None:
-            if done != 6 or state:
+            # From the 6th finished design on, at the first report when a worker has a task
+            # in flight (right after a completion both may be idle for a moment: killing then
+            # would test nothing, and the test used to fail on that race).
+            if done < 6 or state:
                 return
             busy = {w: keys for w, keys in client.processing().items() if keys}
-            victim = next(iter(busy)) if busy else next(iter(pids))
-            state["in_flight"] = list(busy.get(victim, ()))
+            if not busy:
+                return
+            victim = next(iter(busy))
+            state["in_flight"] = list(busy[victim])
             state["before"] = sweep.read_table(out).rows
             os.kill(pids[victim], signal.SIGKILL)  # kill -9 of the worker process
             state["victim"] = victim
@@ -228,7 +233,7 @@ def test_killed_worker_loses_nothing_and_the_sweep_completes(tmp_path):
             options={"delay_s": 0.05},
             progress=kill_one,
         )
-    assert state["in_flight"], "the killed worker had no task in flight"
+    assert state.get("in_flight"), "no worker was killed with a task in flight"
     assert len(state["before"]) >= 5  # finished rows were on disk when the worker died
     assert result.failed == 0 and len(result.frame) == 40 and result.complete
     final = sweep.read_table(out).rows
