@@ -56,12 +56,11 @@ def _array_energy_law(w, z, quadratic, coulomb, laminar):
 @contextmanager
 def damping_path(name: str):
     """The path: ``compiled`` (the library's), ``float`` or ``array`` (module docstring)."""
-    names = ("_plain", "_fixed_point", "_c_pow", "_force_law_compiled", "_energy_law_compiled")
+    names = ("_plain", "_fixed_point", "_force_law_compiled", "_energy_law_compiled")
     saved = {k: getattr(linearization, k) for k in names}
     if name != "compiled":
         linearization._fixed_point()  # compiled once, then bypassed
         linearization._fixed_point = lambda: linearization._damping_fixed_point
-        linearization._c_pow = lambda x, y: x**y
         linearization._force_law_compiled = linearization._force_law
         linearization._energy_law_compiled = linearization._energy_law
     if name == "array":

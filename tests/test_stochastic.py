@@ -219,7 +219,6 @@ def test_compiled_damping_fixed_point_is_bit_identical_to_python(energy, monkeyp
         if case >= 400:
             args = (*args[:12], 7, 7, 2.0)  # one iteration
         cases.append((args, compiled(*args)))
-    monkeypatch.setattr(linearization, "_c_pow", lambda x, y: x**y)
     monkeypatch.setattr(linearization, "_force_law_compiled", linearization._force_law)
     monkeypatch.setattr(linearization, "_energy_law_compiled", linearization._energy_law)
     for args, got in cases:

@@ -472,12 +472,11 @@ def _balance_root(
         return xpre, _BALANCE_OK
     if fcur == 0.0:
         return xcur, _BALANCE_OK
-    if (fpre < 0.0 or (fpre == 0.0 and math.copysign(1.0, fpre) < 0.0)) == (
-        fcur < 0.0 or (fcur == 0.0 and math.copysign(1.0, fcur) < 0.0)
-    ):
+    # signbit() of C: neither value is zero or NaN here, nor in the loop's test below.
+    if (fpre < 0.0) == (fcur < 0.0):
         return 0.0, _BALANCE_SIGN
     for _ in range(maxiter):
-        if fpre != 0.0 and fcur != 0.0 and (math.copysign(1.0, fpre) != math.copysign(1.0, fcur)):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
             xblk = xpre
             fblk = fpre
             spre = scur = xcur - xpre
@@ -531,12 +530,10 @@ def _simulate_loop(
     u3, w3, u4, w4 = start
     for i in range(n):
         q = zdot[i] * area
-        if i == 0:
-            dp, outcome = _root_jit(c, v3, v4, (u3, w3, u4, w4), 0.0, q, xtol, rtol, 200, two)
-        else:
-            dt = t[i] - t[i - 1]
-            old = (u3, w3, u4, w4)
-            dp, outcome = _root_jit(c, v3, v4, old, dt, q, xtol, rtol, 200, two)
+        dt = t[i] - t[i - 1] if i > 0 else 0.0  # the first step holds the valves at u0
+        old = (u3, w3, u4, w4)
+        dp, outcome = _root_jit(c, v3, v4, old, dt, q, xtol, rtol, 200, two)
+        if i > 0:
             u3, w3 = _valve_step_jit(v3, old[0], old[1], dp, dt)
             u4, w4 = _valve_step_jit(v4, old[2], old[3], dp, dt)
         if outcome != _BALANCE_OK:

@@ -948,8 +948,9 @@ def _sl_method(
 # the Python loop did, so every result is bit-identical: the laws are the same functions
 # (_force_law, _energy_law) compiled, a division by zero gives ±inf or NaN as NumPy's array
 # path gave (error_model="numpy"), and Python's ``x ** 2``, which is the C library's
-# ``pow(x, 2.0)`` (it differs from ``x * x`` in about 1 of 1200 doubles), is that same
-# ``pow``, with the exponent passed at run time so that LLVM cannot fold it into ``x * x``.
+# ``pow(x, 2.0)`` (it differs from ``x * x`` in about 1 of 1200 doubles), is ``x ** two``
+# with ``two = 2.0`` passed at run time: compiled, that is the same ``pow`` (a constant
+# exponent would be folded by LLVM into ``x * x``).
 # The stiffness updates stay in Python (NumPy's log1p and scalar powers, about 1 call in
 # 40). Numba is imported, and the loop compiled or loaded from numba's cache, at the first
 # iteration, not at import.
@@ -958,7 +959,6 @@ _FIXED_POINT_CONVERGED, _DAMPING_CAPPED, _AMPLITUDE_FLOOR, _DENOMINATOR_CAPPED, 
 )
 _fixed_point_kernel: Any = None
 # Set by _fixed_point() before it compiles the loop that calls them.
-_c_pow: Any = None
 _force_law_compiled: Any = None
 _energy_law_compiled: Any = None
 
@@ -989,7 +989,7 @@ def _damping_fixed_point(
     q, f, lam = laws
     z = 0.0
     while it <= max_it:
-        d = _c_pow(k - mw2, two) + _c_pow(omega * c, two)
+        d = (k - mw2) ** two + (omega * c) ** two
         z = mw2y / math.sqrt(d)
         if energy:
             c2 = _energy_law_compiled(omega, z, q, f, lam)
@@ -1012,14 +1012,11 @@ def _damping_fixed_point(
 
 def _fixed_point() -> Any:
     """:func:`_damping_fixed_point` compiled (numba, cached on disk; at the first call)."""
-    global _fixed_point_kernel, _c_pow, _force_law_compiled, _energy_law_compiled
+    global _fixed_point_kernel, _force_law_compiled, _energy_law_compiled
     if _fixed_point_kernel is None:
         import numba
 
         options = {"cache": True, "error_model": "numpy"}
-        _c_pow = numba.types.ExternalFunction(
-            "pow", numba.types.float64(numba.types.float64, numba.types.float64)
-        )
         _force_law_compiled = numba.njit(**options)(_force_law)
         _energy_law_compiled = numba.njit(**options)(_energy_law)
         _fixed_point_kernel = numba.njit(**options)(_damping_fixed_point)

@@ -257,12 +257,10 @@ _BASE_TABLES_BYTES = 256 * 2**20
 
 def _base_motion_table(base: RandomBase, h: float, n: int) -> tuple[float, float, np.ndarray]:
     """:func:`_base_table` of ``base``, once per realization (:data:`_BASE_TABLES`)."""
-    amp = np.ascontiguousarray(base.acceleration_amplitudes_m_per_s2, dtype=float)
-    omega = np.ascontiguousarray(base.omega_rad_per_s, dtype=float)
-    phase = np.ascontiguousarray(base.phases_rad, dtype=float)
-    key = (amp.tobytes(), omega.tobytes(), phase.tobytes(), h, n)
+    key = (*_realization_key(base), h, n)
     if key not in _BASE_TABLES:
-        table = _base_table(amp, omega, phase, h, n)
+        arrays = (base.acceleration_amplitudes_m_per_s2, base.omega_rad_per_s, base.phases_rad)
+        table = _base_table(*(np.ascontiguousarray(a, dtype=float) for a in arrays), h, n)
         kept = sum(t[2].nbytes for t in _BASE_TABLES.values())
         if kept + table[2].nbytes > _BASE_TABLES_BYTES:
             _BASE_TABLES.clear()
@@ -594,8 +592,7 @@ def monte_carlo(
         xdd, z = simulate(system, base, duration_s, transient_s, step_s)
         acc[r], outside[r] = line_mean_squares(xdd, step_s, f)
         disp[r], _ = line_mean_squares(z, step_s, f)
-        inp[r] = _input_line_ms(spectrum, seed, r, subdivisions, jitter, base, transient_s,
-                                step_s, xdd.size)  # fmt: skip
+        inp[r] = _input_line_ms(base, f, transient_s, step_s, xdd.size)
     if bar is not None:
         bar.update(1)
         bar.close()
@@ -621,36 +618,32 @@ def monte_carlo(
 
 
 #: Line mean squares of the input records by realization and record (issue #15). The base
-#: motion of replication r depends on the spectrum, the root seed, r, the sub-lines and the
-#: jitter, never on the nonlinearity case, so the cases of a study (chapter 7 runs each of
-#: them with the same seeds) share one synthesis and periodogram of each input record.
+#: motion does not depend on the nonlinearity case, so the cases of a study (chapter 7 runs
+#: each of them with the same seeds) share one synthesis and periodogram of each input record.
 _INPUT_MS: dict[tuple, np.ndarray] = {}
 _INPUT_MS_SIZE = 256
 
 
+def _realization_key(base: RandomBase) -> tuple[bytes, bytes, bytes]:
+    """A realization's identity for the caches: its sub-lines' amplitudes, frequencies and
+    phases, as bytes."""
+    return tuple(
+        np.ascontiguousarray(a, dtype=float).tobytes()
+        for a in (base.acceleration_amplitudes_m_per_s2, base.omega_rad_per_s, base.phases_rad)
+    )
+
+
 def _input_line_ms(
-    spectrum: Spectrum,
-    seed: int,
-    r: int,
-    subdivisions: int,
-    jitter: bool,
-    base: RandomBase,
-    transient_s: float,
-    step_s: float,
-    n: int,
+    base: RandomBase, frequencies_hz: np.ndarray, transient_s: float, step_s: float, n: int
 ) -> np.ndarray:
-    """Line mean squares of replication r's input record (``base``, n samples from the
-    transient's end), computed once per realization and record (:data:`_INPUT_MS`)."""
-    key = (
-        spectrum.frequencies_hz.tobytes(),
-        spectrum.ms_acceleration_m2_per_s4.tobytes(),
-        int(seed), r, int(subdivisions), bool(jitter), float(transient_s), float(step_s), n,
-    )  # fmt: skip
+    """Line mean squares of the input record of ``base`` (n samples from the transient's end,
+    in the bands of the lines ``frequencies_hz``), once per realization (:data:`_INPUT_MS`)."""
+    key = (*_realization_key(base), frequencies_hz.tobytes(), float(transient_s), float(step_s), n)
     if key not in _INPUT_MS:
         if len(_INPUT_MS) >= _INPUT_MS_SIZE:
             _INPUT_MS.clear()
         t = transient_s + step_s * np.arange(n)
-        ms, _ = line_mean_squares(_chunked_acceleration(base, t), step_s, spectrum.frequencies_hz)
+        ms, _ = line_mean_squares(_chunked_acceleration(base, t), step_s, frequencies_hz)
         ms.flags.writeable = False
         _INPUT_MS[key] = ms
     return _INPUT_MS[key]
