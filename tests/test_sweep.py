@@ -235,13 +235,54 @@ def test_killed_worker_loses_nothing_and_the_sweep_completes(tmp_path):
         )
     assert state.get("in_flight"), "no worker was killed with a task in flight"
     assert len(state["before"]) >= 5  # finished rows were on disk when the worker died
-    assert result.failed == 0 and len(result.frame) == 40 and result.complete
+    errors = result.frame.loc[result.frame["status"] != "ok", "error"].tolist()
+    assert result.failed == 0, errors
+    assert len(result.frame) == 40 and result.complete
     final = sweep.read_table(out).rows
     for design_id, row in state["before"].items():  # nothing finished was lost or changed
         assert final[design_id] == row
     serial = run_named_sweep("optf", "static", varies, tmp_path / "serial.csv", workers=0)
     fields = serial.fields
     pd.testing.assert_frame_equal(result.frame[fields], serial.frame[fields], check_exact=True)
+
+
+@pytest.mark.parametrize("retries", [2, 0])
+def test_result_that_cannot_be_fetched_is_submitted_again(tmp_path, monkeypatch, retries):
+    """A task that finished but whose result cannot be fetched (what a worker that dies
+    between the two looks like when Dask's own rescheduling gives up): submitted again up
+    to ``retries`` times, then its designs are failed with the message."""
+    from distributed import Future, LocalCluster
+
+    fetch = Future.result
+    calls: list[str] = []
+
+    def lossy(self, *args, **kwargs):
+        calls.append(self.key)
+        if "-design-2-" in self.key and "-again" not in self.key:  # design 2, first time
+            raise OSError("gather failed")
+        return fetch(self, *args, **kwargs)
+
+    monkeypatch.setattr(Future, "result", lossy)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False) as cluster:
+        result = run_named_sweep(
+            "optf",
+            "static",
+            ["k=0.5:1.5:4"],
+            tmp_path / "lost.csv",
+            scheduler=cluster.scheduler_address,
+            batch_size=1,
+            retries=retries,
+        )
+    again = [key for key in calls if "-design-2-again" in key]
+    frame = result.frame.set_index("design_id")
+    if retries:
+        assert len(again) == 1 and result.failed == 0 and result.complete
+        serial = run_named_sweep("optf", "static", ["k=0.5:1.5:4"], tmp_path / "s.csv", workers=0)
+        pd.testing.assert_frame_equal(result.frame, serial.frame, check_exact=True)
+    else:
+        assert again == [] and result.failed == 1
+        assert frame.loc[2, "error"] == "OSError: gather failed"
+        assert (frame.drop(index=2)["status"] == "ok").all()
 
 
 def test_design_that_kills_its_worker_is_reported_failed(tmp_path):

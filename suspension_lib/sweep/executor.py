@@ -17,7 +17,11 @@ Failures and retries
     the task function) is retried ``retries`` times by Dask (``client.submit(...,
     retries=retries)``); a worker that dies has its tasks rescheduled by the scheduler, and
     a task that keeps killing workers (``distributed.scheduler.allowed-failures``) is
-    reported ``failed`` with the ``KilledWorker`` message.
+    reported ``failed`` with the ``KilledWorker`` message. A task that finished but whose
+    result cannot be fetched (its worker died between the two, and Dask's own
+    rescheduling of the lost result raised) is submitted again, up to ``retries`` times,
+    before its designs are reported ``failed`` with that message: the evaluator's own
+    exceptions never escape the task function, so an exception there is the cluster's.
 
 A scheduler that cannot be reached, or that goes away during the sweep, is not a result of
 the designs: :func:`connect` and :func:`execute` raise :class:`ExecutionError` (a
@@ -227,10 +231,15 @@ def _run_dask(
     window = 4 * nthreads if batch_size is None else len(items)
     running: dict[Any, list[tuple[int, SystemParams]]] = {}
 
-    def submit() -> Any:
-        size = sizer.next(len(queue))
-        batch = [queue.popleft() for _ in range(min(size, len(queue)))]
+    refetches: dict[int, int] = {}  # first design of a batch -> times submitted again
+
+    def submit(batch: list[tuple[int, SystemParams]] | None = None) -> Any:
+        if batch is None:
+            size = sizer.next(len(queue))
+            batch = [queue.popleft() for _ in range(min(size, len(queue)))]
         ids = f"{batch[0][0]}" if len(batch) == 1 else f"{batch[0][0]}-{batch[-1][0]}"
+        if batch[0][0] in refetches:
+            ids += f"-again{refetches[batch[0][0]]}"
         future = _scheduler_call(
             client.submit,
             evaluate_batch,
@@ -254,7 +263,12 @@ def _run_dask(
                 batch = running.pop(future)
                 try:  # waits if the result was lost with its worker meanwhile (recomputed)
                     rows, seconds = future.result()
-                except Exception as exc:  # noqa: BLE001 - the recomputation failed
+                except Exception as exc:  # noqa: BLE001 - the cluster's, not the evaluator's
+                    future.release()
+                    if refetches.get(batch[0][0], 0) < retries:
+                        refetches[batch[0][0]] = refetches.get(batch[0][0], 0) + 1
+                        completed.add(submit(batch))
+                        continue
                     rows = [(i, STATUS_FAILED, one_line(exc), {}) for i, _ in batch]
                     seconds = 0.0
                 sizer.observe(len(batch), seconds)
