@@ -6,6 +6,7 @@ so that Python's own bytecode cache does not count as a write).
 
 from __future__ import annotations
 
+import ast
 import json
 import os
 import shutil
@@ -21,6 +22,7 @@ from suspension_lib.model import _cache, _engine, forces
 PACKAGE = Path(suspension_lib.__file__).resolve().parent
 
 PROBE = """
+import ast
 import json
 from suspension_lib.model import _cache, _engine, forces, harmonic, transient
 print(json.dumps({
@@ -112,3 +114,54 @@ def test_compiled_in_covers_the_engine_the_kernels_and_the_key_order():
     from suspension_lib.params import sets
 
     assert forces.SYSTEM_KEYS is sets.SYSTEM_KEYS
+
+
+# --- one compilation per function ------------------------------------------------------------
+
+#: The sources of the decorated compiled code (the shock and the linearization compile plain
+#: Python functions at run time and are not decorated).
+DECORATED = ("model/_engine.py", "model/forces.py", "stochastic/montecarlo.py")
+
+
+def _decorator_name(node: ast.expr) -> tuple[str | None, bool]:
+    """(name, has an ``inline`` option) of a decorator ``@njit``, ``@njit(...)``, ``@kernel``."""
+    call = node if isinstance(node, ast.Call) else None
+    target = call.func if call else node
+    name = getattr(target, "id", getattr(target, "attr", None))
+    return name, bool(call and any(k.arg == "inline" for k in call.keywords))
+
+
+def test_separately_compiled_functions_get_no_literal_arguments():
+    """A literal True/False/int passed to a separately compiled function (one not inlined in
+    numba's IR) compiles it once more for that literal's type; such specializations took
+    about 30 s of the 85 s precompile from an empty cache (see the _engine docstring). Every
+    call from compiled code passes run-time values."""
+    trees = {name: ast.parse((PACKAGE / name).read_text(encoding="utf-8")) for name in DECORATED}
+    separate, compiled, constants = set(), [], set()
+    for tree in trees.values():
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef):
+                decorators = [_decorator_name(d) for d in node.decorator_list]
+                names = {name for name, _ in decorators}
+                if names & {"njit", "njit_cached", "kernel"}:
+                    compiled.append(node)
+                if any(n in ("njit", "njit_cached") and not inline for n, inline in decorators):
+                    separate.add(node.name)
+            elif isinstance(node, (ast.Assign, ast.AnnAssign)):
+                value = node.value
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                if isinstance(value, ast.Constant) and isinstance(value.value, int):
+                    constants.update(t.id for t in targets if isinstance(t, ast.Name))
+    assert {"_advance", "_phys_rk4", "harmonic_case", "_integrate"} <= separate
+    assert "MODE_THESIS" in constants
+    literal = []
+    for function in compiled:
+        for call in ast.walk(function):
+            if not (isinstance(call, ast.Call) and getattr(call.func, "id", None) in separate):
+                continue
+            for arg in [*call.args, *(k.value for k in call.keywords)]:
+                if (isinstance(arg, ast.Constant) and isinstance(arg.value, int)) or (
+                    isinstance(arg, ast.Name) and arg.id in constants
+                ):
+                    literal.append(f"{function.name}:{call.lineno}: {ast.unparse(call)[:60]}")
+    assert not literal, "\n".join(literal)

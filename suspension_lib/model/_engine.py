@@ -60,6 +60,16 @@ same run, each from an empty cache, medians of 15 repeats on 2 cores
 120 ms against 250 ms, the physical steps 3.4 ms against 6.6 ms, with identical results; the
 compilation of those four entry points takes 83 s inlined against 38 s. Inlining is kept: the
 compilation is paid once per installation (the cache), the run time at every call.
+
+A separately compiled function (``@njit`` without ``inline``, or an entry point) is called
+from compiled code with run-time values only, never a literal ``True``, ``False`` or integer
+constant: numba compiles one specialization per literal argument type
+(``Literal[bool](True)``, ``Literal[bool](False)`` and ``bool`` are three compilations of
+the same body). ``bool(True)`` and ``np.int64(MODE_THESIS)`` are typed ``bool`` and
+``int64``; the arithmetic is the same (the results are bit-identical). From an empty cache
+on 2 cores this took the two precompile processes of ``make test`` from 84–87 s and 62 s to
+48–58 s and 33–35 s (two runs of each, alternated); ``tests/test_engine_cache.py`` checks
+the call sites.
 """
 
 from __future__ import annotations
@@ -934,6 +944,10 @@ def harmonic_grid(
     n = amps.shape[0]
     out = np.empty((n, N_OUT))
     dummy = np.empty((5, 1))
+    # A run-time False, not the literal: numba would compile a second harmonic_case for
+    # ``Literal[bool](False)`` (10 s of an empty cache's 35 s for the listing harmonic
+    # runs), where this one is the compiled case steady_state() calls too. Same arithmetic.
+    no_record = dummy.shape[1] == 0
     for c in prange(n):
         tr, rel, stuck, periods, conv, evals, zabs, status, t_ev = harmonic_case(
             params[c],
@@ -945,7 +959,7 @@ def harmonic_grid(
             min_periods,
             max_periods,
             consecutive,
-            False,
+            no_record,
             dummy,
             accelerate,
         )
@@ -1112,7 +1126,7 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
         start = state
         ext[4] = 0.0
         ext[5] = -1.0
-        state, ev, _sl = _advance(p, mode, exc, t, h, start, base, ext, True)
+        state, ev, _sl = _advance(p, mode, exc, t, h, start, base, ext, bool(True))
         evals += ev
         if ext[5] >= 0.0:
             # The air column is exhausted: stop the run at the event.
@@ -1133,7 +1147,7 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
             # friction falls off) between the samples. Locate it like the stroke end.
             kink = True
             _len, corner = _velocity_crossing(
-                p, mode, exc, t, h, start, base, ext, False, band, counter
+                p, mode, exc, t, h, start, base, ext, bool(False), band, counter
             )
             peak_extra = max(peak_extra, abs(mass * corner[2]))
         if state[1] > 0.0:
@@ -1142,7 +1156,9 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
             nf += 1
             continue
         # Phase 2: the compression stroke ends inside this step.
-        length, end = _velocity_crossing(p, mode, exc, t, h, start, base, ext, True, 0.0, counter)
+        length, end = _velocity_crossing(
+            p, mode, exc, t, h, start, base, ext, bool(True), 0.0, counter
+        )
         zmax = end[0]
         t_end = t + length
         ended = True
@@ -1386,7 +1402,7 @@ def _phys_holds_after(length, args):
     ydd_m, _ = _base(exc[0], exc[1], exc[2], t + 0.5 * length)
     ydd_e, _ = _base(exc[0], exc[1], exc[2], t + length)
     _z1, _zd1, u1, ud1, _a1, _b1 = _phys_rk4(
-        p, q, 1.0, stop, True, air, z, 0.0, u, ud, 0.0, au, length, ydd_m, ydd_e
+        p, q, 1.0, stop, bool(True), air, z, 0.0, u, ud, 0.0, au, length, ydd_m, ydd_e
     )
     return abs(_phys_hold(p, q, z, u1, ud1, stop, air, ydd_e)) <= p[I_SEAL]
 
@@ -1475,7 +1491,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
                 bm2, _yd = _base(amp, omega, vb, t + 0.5 * lt)
                 be2, _yd = _base(amp, omega, vb, t + lt)
                 _z, _zd, u2, ud2, _a, au2 = _phys_rk4(
-                    p, q, s, stop, True, air, z, 0.0, u, ud, 0.0, au, lt, bm2, be2
+                    p, q, s, stop, bool(True), air, z, 0.0, u, ud, 0.0, au, lt, bm2, be2
                 )
                 evals += 4
                 if abs(_phys_hold(p, q, z, u2, ud2, stop, air, be2)) <= p[I_SEAL]:
@@ -1503,7 +1519,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
                         _tyre_track(q, ext, air, lt, u2, ud2)
                     u, ud = u2, ud2
                     air = not air
-                    az, au = _phys_acc_call(p, q, s, stop, True, air, z, 0.0, u, ud, be2)
+                    az, au = _phys_acc_call(p, q, s, stop, bool(True), air, z, 0.0, u, ud, be2)
                     evals += 1
                     t = t + lt
                     full = False
@@ -1524,7 +1540,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             bm2, _yd = _base(amp, omega, vb, t + 0.5 * length)
             be2, _yd = _base(amp, omega, vb, t + length)
             _z, _zd, u1, ud1, _a, au1 = _phys_rk4(
-                p, q, s, stop, True, air, z, 0.0, u, ud, 0.0, au, length, bm2, be2
+                p, q, s, stop, bool(True), air, z, 0.0, u, ud, 0.0, au, length, bm2, be2
             )
             evals += 4
             if track:
@@ -1540,7 +1556,7 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
             stuck = False
             slipped = True
             u, ud, zd = u1, ud1, 0.0
-            az, au = _phys_acc_call(p, q, s, stop, False, air, z, 0.0, u, ud, be2)
+            az, au = _phys_acc_call(p, q, s, stop, bool(False), air, z, 0.0, u, ud, be2)
             evals += 1
             t = t + length
             full = False
@@ -1855,7 +1871,7 @@ def physical_harmonic_grid(
 def _phys_zd_above(length, args):
     """Whether ż is still > 0 after advancing the physical step by ``length``."""
     p, q, exc, t, state, ext, hc, counter = args
-    end, ev, _sl = _phys_advance_call(p, q, exc, t, length, state, 0.0, 0.0, ext, False, hc)
+    end, ev, _sl = _phys_advance_call(p, q, exc, t, length, state, 0.0, 0.0, ext, bool(False), hc)
     counter[0] += ev
     return end[1] > 0.0 and not end[7]
 
@@ -1931,14 +1947,18 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
             peak = max(peak, abs(m * (g - state[4] - state[5])))
             continue
         length = _bisect_phys_stroke(0.0, h, (p, q, exc, t, start, ext, hc, counter))
-        end, ev, _sl = _phys_advance_call(p, q, exc, t, length, start, 0.0, 0.0, ext, False, hc)
+        end, ev, _sl = _phys_advance_call(
+            p, q, exc, t, length, start, 0.0, 0.0, ext, bool(False), hc
+        )
         evals += ev
         if two and stop_at_stroke_end:
             # The run ends at the stroke's end: the wheel's time off the ground to there.
             part = np.empty(6)
             part[4] = 0.0
             part[5] = np.inf
-            _e, ev, _sl = _phys_advance_call(p, q, exc, t, length, start, 0.0, 0.0, part, True, hc)
+            _e, ev, _sl = _phys_advance_call(
+                p, q, exc, t, length, start, 0.0, 0.0, part, bool(True), hc
+            )
             evals += ev
             ext[4] = air_before + part[4]
             ext[5] = min(tyre_before, part[5])

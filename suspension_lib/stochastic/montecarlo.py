@@ -231,17 +231,18 @@ def _integrate(p, ydd0, yd0, tab, h, n_skip, n_rec):  # pragma: no cover - compi
     z = 0.0
     zd = 0.0
     stop = stop_engaged(p, z)
-    a = _accel(p, MODE_THESIS, 0.0, stop, z, zd, ydd0, yd0)
+    mode = np.int64(MODE_THESIS)  # not the literal: the engine's compiled _rk4 and _accel
+    a = _accel(p, mode, 0.0, stop, z, zd, ydd0, yd0)
     for n in range(n_skip + n_rec):
         if n >= n_skip:
             xdd[n - n_skip] = a + ydd0
             zz[n - n_skip] = z
         yddm, ydm, ydde, yde = tab[n, 0], tab[n, 1], tab[n, 2], tab[n, 3]
-        z, zd, a = _rk4(p, MODE_THESIS, 0.0, stop, z, zd, a, h, yddm, ydm, ydde, yde)
+        z, zd, a = _rk4(p, mode, 0.0, stop, z, zd, a, h, yddm, ydm, ydde, yde)
         now = stop_engaged(p, z)
         if now != stop:
             stop = now
-            a = _accel(p, MODE_THESIS, 0.0, stop, z, zd, ydde, yde)
+            a = _accel(p, mode, 0.0, stop, z, zd, ydde, yde)
         ydd0 = ydde
     return xdd, zz
 
