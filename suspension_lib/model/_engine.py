@@ -68,8 +68,9 @@ constant: numba compiles one specialization per literal argument type
 the same body). ``bool(True)`` and ``np.int64(MODE_THESIS)`` are typed ``bool`` and
 ``int64``; the arithmetic is the same (the results are bit-identical). From an empty cache
 on 2 cores this took the two precompile processes of ``make test`` from 84–87 s and 62 s to
-48–58 s and 33–35 s (two runs of each, alternated); ``tests/test_engine_cache.py`` checks
-the call sites.
+51–64 s and 41–48 s (two runs each); ``tests/test_engine_cache.py`` checks the call sites.
+One literal is kept, where the specialization is worth its compilation: the ``False`` that
+:func:`harmonic_grid` passes for ``record``.
 """
 
 from __future__ import annotations
@@ -944,10 +945,10 @@ def harmonic_grid(
     n = amps.shape[0]
     out = np.empty((n, N_OUT))
     dummy = np.empty((5, 1))
-    # A run-time False, not the literal: numba would compile a second harmonic_case for
-    # ``Literal[bool](False)`` (10 s of an empty cache's 35 s for the listing harmonic
-    # runs), where this one is the compiled case steady_state() calls too. Same arithmetic.
-    no_record = dummy.shape[1] == 0
+    # The literal False is kept: numba compiles this harmonic_case apart from the one
+    # steady_state() calls (record a run-time bool), about 8 s more from an empty cache, but
+    # with record a run-time flag the time loop ran 4 % slower (300 unconverged cases of the
+    # chapter 6 search, 6 alternated runs).
     for c in prange(n):
         tr, rel, stuck, periods, conv, evals, zabs, status, t_ev = harmonic_case(
             params[c],
@@ -959,7 +960,7 @@ def harmonic_grid(
             min_periods,
             max_periods,
             consecutive,
-            no_record,
+            False,
             dummy,
             accelerate,
         )
