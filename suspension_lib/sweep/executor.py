@@ -264,9 +264,10 @@ def _run_dask(
                 try:  # waits if the result was lost with its worker meanwhile (recomputed)
                     rows, seconds = future.result()
                 except Exception as exc:  # noqa: BLE001 - the cluster's, not the evaluator's
-                    future.release()
-                    if refetches.get(batch[0][0], 0) < retries:
-                        refetches[batch[0][0]] = refetches.get(batch[0][0], 0) + 1
+                    lead = batch[0][0]
+                    if refetches.get(lead, 0) < retries:
+                        refetches[lead] = refetches.get(lead, 0) + 1
+                        future.release()
                         completed.add(submit(batch))
                         continue
                     rows = [(i, STATUS_FAILED, one_line(exc), {}) for i, _ in batch]
