@@ -6,15 +6,24 @@ STAMP := $(VENV)/.installed
 
 .PHONY: install book execute html test lint clean
 
-## pip byte-compiles what it installs one file at a time (42 s of a 69 s install on 2 cores);
-## --no-compile and compileall on both cores afterwards give the same .pyc files in 58 s (a file
-## that does not compile is skipped, as pip skips it).
+## The pinned set (constraints.txt pins every package) is installed by uv, from PyPI, which
+## fetches and unpacks in parallel: a few seconds against pip's 40 s on 2 cores, the same
+## versions (benchmarks/bench_install.py, both in one run). Where uv cannot be had or fails,
+## pip installs it; `make install INSTALLER=pip` asks for pip. Neither byte-compiles here (pip
+## does it one file at a time): compileall on both cores afterwards gives the same .pyc files
+## (a file that does not compile is skipped, as pip skips it).
+INSTALLER ?= uv
+UV_VERSION := 0.13.8
+PIP_INSTALL := $(BIN)/python -m pip install --quiet --upgrade pip && \
+	$(BIN)/python -m pip install --quiet --no-compile -r requirements.txt -c constraints.txt
+UV_INSTALL := $(BIN)/python -m pip install --quiet uv==$(UV_VERSION) && \
+	$(BIN)/python -m uv pip install --python $(BIN)/python --quiet --no-compile \
+	  -r requirements.txt -c constraints.txt
 install: $(STAMP)
 
 $(STAMP): requirements.txt constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet --no-compile -r requirements.txt -c constraints.txt
+	if [ "$(INSTALLER)" = uv ]; then ( $(UV_INSTALL) ) || ( $(PIP_INSTALL) ); else $(PIP_INSTALL); fi
 	$(BIN)/python -m compileall -q -j 0 $$($(BIN)/python -c "import sysconfig; print(sysconfig.get_path('purelib'))") >/dev/null || true
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
