@@ -45,8 +45,12 @@ html: install
 ## is compiled into numba's cache in two processes (tests/support/precompile.py: the physical
 ## model in one, the listing model and then the book's HTML in the other), so that the workers
 ## and kernels do not compile the same functions at once; with a warm cache this takes ~3 s.
+## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these
+## machines) no process writes the .pyc of what it imports, so every test subprocess and kernel
+## would compile the package's sources again (0.3 s for the engine and chapter modules).
 XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: install
+	$(BIN)/python -m compileall -q -j 0 suspension_lib >/dev/null
 	$(BIN)/python tests/support/precompile.py 0 2 & pid=$$!; \
 	$(BIN)/python tests/support/precompile.py 1 2 && \
 	$(BIN)/suspension book --no-execute --quiet && wait $$pid
