@@ -7,8 +7,9 @@ STAMP := $(VENV)/.installed
 .PHONY: install book execute html test lint clean
 
 ## The pinned set (constraints.txt pins every package) is installed by uv, from PyPI, which
-## fetches and unpacks in parallel: a few seconds against pip's 40 s on 2 cores, the same
-## versions (benchmarks/bench_install.py, both in one run). Where uv cannot be had or fails,
+## fetches and unpacks in parallel: the whole install from nothing takes 36 s against 52 s with
+## pip on 2 cores, the same versions (benchmarks/bench_install.py, both in one run, medians of
+## 2 with empty download caches; benchmarks/results/install.txt). Where uv cannot be had or fails,
 ## pip installs it; `make install INSTALLER=pip` asks for pip. Neither byte-compiles here (pip
 ## does it one file at a time): compileall on both cores afterwards gives the same .pyc files
 ## (a file that does not compile is skipped, as pip skips it).
@@ -43,8 +44,10 @@ html: install
 ## NUMBA_NUM_THREADS=1 keeps each worker on one core. Chapter results of nbval's kernels go to
 ## _build/nbval-results (a unit test or doctest sets its own folder). Before pytest, the engine
 ## is compiled into numba's cache in two processes (tests/support/precompile.py: the physical
-## model in one, the listing model and then the book's HTML in the other), so that the workers
-## and kernels do not compile the same functions at once; with a warm cache this takes ~3 s.
+## model in one, the listing model and the shock damper in the other), so that the workers and
+## kernels do not compile the same functions at once; with a warm cache this takes ~3 s. The
+## book's HTML is built inside the run, by the browser tests (tests/test_browser.py), on one
+## worker beside the other tests, from the committed notebooks.
 ## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these
 ## machines) no process writes the .pyc of what it imports, so every test subprocess and kernel
 ## would compile the package's sources again (0.3 s for the engine and chapter modules).
@@ -52,8 +55,7 @@ XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: install
 	$(BIN)/python -m compileall -q -j 0 suspension_lib >/dev/null
 	$(BIN)/python tests/support/precompile.py 0 2 & pid=$$!; \
-	$(BIN)/python tests/support/precompile.py 1 2 && \
-	$(BIN)/suspension book --no-execute --quiet && wait $$pid
+	$(BIN)/python tests/support/precompile.py 1 2 && wait $$pid
 	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
 
 lint: install

@@ -58,14 +58,18 @@ ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
 #: cache (one worker's seconds, 2026-12-21): the three heavy chapters under nbval (ch6 143,
 #: ch8 92, ch7 65), test_runs (39), the wheel (34), the Dask group (33), the user-set run of
 #: ch7 (32), ch3 under nbval (31), test_cli (27), the user-set run of ch8 (27), the physical
-#: dampers (23), the user-set runs of ch6 and ch3 (19, 18), the browser tests (14). A unit not
-#: named here follows them, in collection order. A wrong order costs time, never a result.
+#: dampers (23), the user-set runs of ch6 and ch3 (19, 18). The browser tests build the book's
+#: HTML first (a few seconds when little changed, 37 s from nothing, as in a fresh clone;
+#: 14 s of browser tests after it): they go early, so that a fresh clone's long build never
+#: starts last. A unit not named here follows them, in collection order. A wrong order costs
+#: time, never a result.
 LONGEST_FIRST = (
     "ch6_optimization.ipynb",
     "ch8_physical.ipynb",
     "ch7_stochastic.ipynb",
     "test_runs",
     "test_wheel",
+    "test_browser",
     "dask",
     "test_chapters_user_set[ch7]",
     "ch3_dampers.ipynb",
@@ -74,7 +78,6 @@ LONGEST_FIRST = (
     "test_dampers_physical",
     "test_chapters_user_set[ch6]",
     "test_chapters_user_set[ch3]",
-    "test_browser",
 )
 
 

@@ -5,8 +5,15 @@ Debian's chromium and chromedriver (installed by .ci/install_chromium.sh). Every
 must show its notebook figures, typeset its math with the bundled MathJax, log no console error
 and load nothing from another origin (the book must work offline).
 
-Without a built book or without the browser the module is skipped, except under CI (the
-environment variable CI set), where it fails: CI must really run it.
+The module builds the HTML itself first, from the committed notebooks (``jupyter-book build
+-W``, as ``make html`` does, but without rewriting ``book/scorecard.md``: test_book checks the
+committed page against the results). ``make test`` therefore does not build the book before
+pytest: the build (37 s from nothing, a few seconds when only some pages changed) runs on one
+worker while the other runs other tests, instead of in front of the whole suite. A failing
+build fails :func:`test_the_book_builds_with_warnings_as_errors`, browser or not.
+
+Without the browser the page tests are skipped, except under CI (the environment variable CI
+set), where they fail: CI must really run them.
 """
 
 from __future__ import annotations
@@ -74,15 +81,31 @@ def chapter_pages() -> list[str]:
 def _missing_requirements() -> list[str]:
     missing = []
     if not (HTML / "index.html").is_file():
-        missing.append(f"{HTML / 'index.html'} does not exist (run `suspension book --no-execute`)")
+        missing.append(f"{HTML / 'index.html'} does not exist (the book build made none)")
     for exe in (CHROMIUM, CHROMEDRIVER):
         if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
             missing.append(f"{exe} is missing (run `bash .ci/install_chromium.sh`)")
     return missing
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _requirements() -> None:
+@pytest.fixture(scope="module")
+def built_book() -> Path:
+    """``_build/html``, built from the committed notebooks (the HTML only: no execution, and
+    ``book/scorecard.md`` is left as committed)."""
+    from suspension_lib.reproduction import pipeline
+
+    pipeline.build_html(quiet=True)
+    return HTML
+
+
+def test_the_book_builds_with_warnings_as_errors(built_book: Path) -> None:
+    assert (built_book / "index.html").is_file()
+    for page in chapter_pages():
+        assert (built_book / f"{page}.html").is_file(), f"{page} was not built"
+
+
+@pytest.fixture(scope="module")
+def _requirements(built_book: Path) -> None:
     missing = _missing_requirements()
     if not missing:
         return

@@ -76,11 +76,13 @@ def _shock() -> None:
     shock.simulate(p, t, p.rig_mean_position_m + 0.3 * t, np.full_like(t, 0.3))
 
 
-PARTS = ((_physical_harmonic, _physical_steps, _shock), (_listing_steps, _listing_harmonic))
+PARTS = ((_physical_harmonic, _physical_steps), (_listing_steps, _listing_harmonic, _shock))
 """The workloads, one part per process (dealt round-robin): a model's entry points share
 their plain-njit helpers, which each process compiles for itself, so a model stays in one
-process. From an empty cache (2 cores): physical 58 s against listing 33 s; split across the
-models instead (the physical harmonic runs with the listing steps), 48 s against 63 s."""
+process. Split across the models instead (the physical harmonic runs with the listing steps)
+it took 48 s against 63 s. The shock damper (about 5 s) goes with the listing model, the
+shorter part: from an empty cache on 2 cores, physical 53.8 s against listing and shock
+45.2 s (it was 58 s against 49 s with the shock in the physical part)."""
 
 
 def main(argv: list[str]) -> int:
