@@ -72,13 +72,13 @@ def main(argv: list[str] | None = None) -> int:
     same = packages["uv"] == packages["pip"]
     print(f"make install from nothing ({os.cpu_count()} cores, medians of {args.repeats}):")
     for i in INSTALLERS:
-        print(f"  INSTALLER={i:3s}  {med[i]:6.1f} s   runs {', '.join(f'{t:.1f}' for t in times[i])}")
+        runs = ", ".join(f"{t:.1f}" for t in times[i])
+        print(f"  INSTALLER={i:3s}  {med[i]:6.1f} s   runs {runs}")
     print(f"  uv / pip = {med['uv'] / med['pip']:.2f} ({med['pip'] - med['uv']:.1f} s saved)")
     print(f"  same {len(packages['uv'])} packages and versions in both venvs: {same}")
     if args.json:
         args.json.write_text(
-            json.dumps({"seconds": times, "medians_s": med, "same_packages": same}, indent=1)
-            + "\n"
+            json.dumps({"seconds": times, "medians_s": med, "same_packages": same}, indent=1) + "\n"
         )
     return 0 if same else 1
 
