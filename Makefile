@@ -12,7 +12,9 @@ STAMP := $(VENV)/.installed
 ## 2 with empty download caches; benchmarks/results/install.txt). Where uv cannot be had or fails,
 ## pip installs it; `make install INSTALLER=pip` asks for pip. Neither byte-compiles here (pip
 ## does it one file at a time): compileall on both cores afterwards gives the same .pyc files
-## (a file that does not compile is skipped, as pip skips it).
+## (a file that does not compile is skipped, as pip skips it), except for the packages' own test
+## suites (folders test/ and tests/: 2709 of the 9926 files, which nothing here imports): 14 s
+## against 22 s for everything (two runs each, alternated, on 2 cores).
 INSTALLER ?= uv
 UV_VERSION := 0.13.8
 PIP_INSTALL := $(BIN)/python -m pip install --quiet --upgrade pip && \
@@ -25,7 +27,7 @@ install: $(STAMP)
 $(STAMP): requirements.txt constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	if [ "$(INSTALLER)" = uv ]; then ( $(UV_INSTALL) ) || ( $(PIP_INSTALL) ); else $(PIP_INSTALL); fi
-	$(BIN)/python -m compileall -q -j 0 $$($(BIN)/python -c "import sysconfig; print(sysconfig.get_path('purelib'))") >/dev/null || true
+	$(BIN)/python -m compileall -q -j 0 -x '/tests?/' $$($(BIN)/python -c "import sysconfig; print(sysconfig.get_path('purelib'))") >/dev/null || true
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	touch $(STAMP)
