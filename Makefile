@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 .PHONY: install book execute html test lint clean
 
 ## The pinned set (constraints.txt pins every package) is installed by uv, from PyPI, which
-## fetches and unpacks in parallel: the whole install from nothing takes 36 s against 52 s with
+## fetches and unpacks in parallel: the whole install from nothing takes 25 s against 41 s with
 ## pip on 2 cores, the same versions (benchmarks/bench_install.py, both in one run, medians of
 ## 2 with empty download caches; benchmarks/results/install.txt). Where uv cannot be had or fails,
 ## pip installs it; `make install INSTALLER=pip` asks for pip. Neither byte-compiles here (pip
