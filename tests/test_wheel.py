@@ -74,16 +74,6 @@ def test_params_list_from_outside_the_repository(installed, tmp_path):
     assert {"optf", "optt", "existing_design", "stochastic"} <= set(done.stdout.split())
 
 
-def test_steady_state_from_outside_the_repository(installed, tmp_path):
-    done = _run(
-        installed, tmp_path, "simulate", "steady-state", "optf",
-        "--amplitude-mm", "12.7", "--frequency-hz", "1.5", "--json",
-    )  # fmt: skip
-    assert done.returncode == 0, done.stderr
-    out = json.loads(done.stdout)
-    assert 0.0 < out["transmissibility"] < 10.0
-
-
 def _cache_path(site: Path | None) -> Path:
     """The numba cache folder of the engine's compiled functions, of the installed copy at
     ``site`` or (None) of this checkout."""
@@ -98,19 +88,58 @@ def _cache_path(site: Path | None) -> Path:
     return Path(done.stdout.strip())
 
 
-def test_run_a_chapter_from_outside_the_repository(installed, tmp_path):
-    """A whole chapter from the wheel. Its compiled functions are those of this checkout's
-    numba cache, copied into the installed copy's cache folder: numba keys a cached function
-    on the content of its source, the same in both, and compiling the engine from nothing
-    again would cost about 50 s (test_steady_state_from_outside_the_repository, before,
-    compiles the steady-state function in the installed copy itself)."""
-    ours, theirs = _cache_path(None), _cache_path(installed)
-    assert ours != theirs and theirs.is_relative_to(installed) or "NUMBA_CACHE_DIR" in os.environ
+def test_the_installed_copy_compiles_into_its_own_cache(installed, tmp_path):
+    """From an empty cache the installed copy compiles what it calls and saves it in its own
+    cache folder (inside the installed package, not this checkout's). A force kernel stands
+    for the engine: the same locator and cache class, 1 s of compilation instead of the
+    10 s of the steady-state function."""
+    theirs = _cache_path(installed)
+    assert theirs != _cache_path(None)
+    assert theirs.is_relative_to(installed) or "NUMBA_CACHE_DIR" in os.environ
+    before = set(theirs.glob("*.nbi")) if theirs.is_dir() else set()
+    code = (
+        "from suspension_lib import params; from suspension_lib.model.forces import forces; "
+        "print(float(forces(params.load('optf').system, 0.01, 0.5).total_N))"
+    )
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SUSPENSION_")}
+    env["PYTHONPATH"] = str(installed)
+    done = subprocess.run(
+        [sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert float(done.stdout) > 0.0
+    new = {p.name for p in set(theirs.glob("*.nbi")) - before}
+    assert "forces.suspension_force" in {name.split("-")[0] for name in new}, sorted(new)
+
+
+def _seed_cache(site: Path) -> None:
+    """Copy this checkout's compiled engine into the installed copy's cache folder: numba
+    keys a cached function on the content of its source, the same in both, and compiling
+    the engine from nothing again would cost about 50 s (the compilation itself is checked
+    by test_the_installed_copy_compiles_into_its_own_cache)."""
+    ours, theirs = _cache_path(None), _cache_path(site)
     if ours.is_dir():
         theirs.mkdir(parents=True, exist_ok=True)
         for f in ours.iterdir():
             if f.suffix in (".nbi", ".nbc") and not (theirs / f.name).exists():
                 shutil.copy2(f, theirs / f.name)
+
+
+def test_steady_state_from_outside_the_repository(installed, tmp_path):
+    _seed_cache(installed)
+    done = _run(
+        installed, tmp_path, "simulate", "steady-state", "optf",
+        "--amplitude-mm", "12.7", "--frequency-hz", "1.5", "--json",
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    assert 0.0 < out["transmissibility"] < 10.0
+
+
+def test_run_a_chapter_from_outside_the_repository(installed, tmp_path):
+    """A whole chapter from the wheel, with the compiled engine of this checkout
+    (:func:`_seed_cache`)."""
+    _seed_cache(installed)
     out = tmp_path / "my-ch4"
     done = _run(installed, tmp_path, "run", "ch4", "--out", str(out), timeout=900)
     assert done.returncode == 0, done.stderr[-3000:]
