@@ -9,6 +9,7 @@ way; a chapter notebook only adds titles and annotations.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
 from typing import Any
 
@@ -43,6 +44,36 @@ THESIS_STYLE: dict[str, Any] = {
     "label": "thesis",
 }
 """How a published thesis value is drawn."""
+
+
+def _draw_each_figure_once() -> None:
+    """In an IPython kernel with the inline backend, show each figure before pyplot redraws it.
+
+    After every cell IPython runs its ``post_execute`` callbacks in the order they were
+    registered. When pyplot first resolves the inline backend it registers its REPL hook
+    (``matplotlib.pyplot._draw_all_if_interactive``) and then the backend's
+    ``matplotlib_inline.backend_inline.flush_figures``. The hook draws every stale figure
+    onto its canvas, a render nothing shows; the flush then draws each figure again for its
+    PNG (``print_figure``) and closes it. Moving the flush in front of the hook leaves the
+    hook no figure to draw (closed, or not stale once shown), so each figure is drawn only
+    for its PNG. Outside IPython, or with another backend, this does nothing (IPython is
+    never imported here).
+
+    Each figure was drawn three times (the hook, then the two passes of ``print_figure``
+    with ``bbox_inches="tight"``), now twice; ``benchmarks/bench_figures.py`` times chapter
+    runs with and without this. The PNGs are the same bytes except where constrained layout
+    had not settled after two passes: some figures move by under a pixel.
+    """
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None:
+        return
+    callbacks = shell.events.callbacks.get("post_execute", [])
+    names = [f"{getattr(f, '__module__', '')}.{getattr(f, '__qualname__', '')}" for f in callbacks]
+    hook = "matplotlib.pyplot._draw_all_if_interactive"
+    flush = "matplotlib_inline.backend_inline.flush_figures"
+    if hook in names and flush in names and names.index(flush) > names.index(hook):
+        callbacks.insert(names.index(hook), callbacks.pop(names.index(flush)))
 
 
 def apply_style() -> None:
@@ -88,7 +119,9 @@ def figure(ncols: int = 1, nrows: int = 1, **kwargs: Any) -> tuple[plt.Figure, A
         "figsize", (width * (1 + 0.55 * (ncols - 1)), height * (1 + 0.8 * (nrows - 1)))
     )
     kwargs.setdefault("layout", "constrained")
-    return plt.subplots(nrows, ncols, **kwargs)
+    made = plt.subplots(nrows, ncols, **kwargs)
+    _draw_each_figure_once()
+    return made
 
 
 def label(ax: Any, xlabel: str, ylabel: str, title: str | None = None) -> Any:
@@ -198,4 +231,5 @@ def figure3d(**kwargs: Any) -> tuple[plt.Figure, Any]:
     apply_style()
     kwargs.setdefault("figsize", (STYLE["figure.figsize"][0], STYLE["figure.figsize"][1] * 1.3))
     fig = plt.figure(layout="constrained", **kwargs)
+    _draw_each_figure_once()
     return fig, fig.add_subplot(projection="3d")

@@ -235,3 +235,48 @@ def test_stochastic_plots():
     ax = report.plot_side_by_side(side)
     _assert_book_style(ax)
     assert len(ax.lines[1].get_xdata()) == 0  # the blank thesis cell is left out
+
+
+#: Cells run in a real kernel: every Figure.draw is recorded with the figure and whether
+#: pyplot's REPL hook (``draw_all``) made it.
+_DRAW_COUNTER = """
+import traceback
+import matplotlib.figure
+import matplotlib.pyplot as plt
+from suspension_lib import plotting
+DRAWS = []
+_draw = matplotlib.figure.Figure.draw
+def _counted(self, *args, **kwargs):
+    names = [frame.name for frame in traceback.extract_stack()]
+    DRAWS.append((self.get_label(), "draw_all" in names))
+    return _draw(self, *args, **kwargs)
+matplotlib.figure.Figure.draw = _counted
+"""
+
+
+def test_a_figure_in_a_kernel_is_drawn_only_for_its_png():
+    """In a Jupyter kernel (the inline backend) a figure of plotting.figure/figure3d is drawn
+    only by the PNG it is shown as, not first by pyplot's REPL hook (plotting's
+    _draw_each_figure_once). A plain pyplot figure before any of ours shows the hook's draw,
+    the one this saves."""
+    import nbclient
+    import nbformat
+
+    cells = [
+        _DRAW_COUNTER,
+        "fig = plt.figure(label='plain'); fig.add_subplot().plot([0, 1], [0, 1])",
+        "fig, ax = plotting.figure(label='ours'); ax.loglog([1, 10], [1, 100])",
+        "fig, ax = plotting.figure3d(label='ours3d'); ax.plot([0, 1], [0, 1], [0, 1])",
+        "print(DRAWS)",
+    ]
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
+    nbclient.NotebookClient(nb, kernel_name="python3", timeout=120).execute()
+    shown = [
+        sum("image/png" in out.get("data", {}) for out in cell.outputs) for cell in nb.cells[1:4]
+    ]
+    assert shown == [1, 1, 1]
+    draws = eval(nb.cells[4].outputs[0]["text"])  # noqa: S307 (our own print of a list)
+    by_hook = {label for label, hook in draws if hook}
+    assert by_hook == {"plain"}, draws
+    for label in ("ours", "ours3d"):
+        assert sum(1 for lab, _ in draws if lab == label) >= 1, draws
