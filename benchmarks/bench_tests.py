@@ -3,14 +3,22 @@
 Usage::
 
     .venv/bin/python benchmarks/bench_tests.py [--top 20] [--json PATH]
+    python3 benchmarks/bench_tests.py --baseline REV [--rounds 2] [--json PATH]
 
-Runs ``make test`` once, as CI does (from the checkout's root, with its ``.venv``), with the
-pytest plugin :mod:`_unit_timer` loaded, and prints: the wall time of ``make test`` and of
-pytest alone, each xdist worker's busy time, the sum (the work the two cores share), the
-longest work units, and the goal of issue #15 (``make test`` in <= 3 min from a warm
-``.venv``). It has no baseline in the same run: a second suite would double the 7 minutes it
-takes; compare its printout with an earlier one on the same machine, or run it on two
-checkouts one after the other. The machine's noise is about ±10 % between runs.
+Without ``--baseline`` it runs ``make test`` once, as CI does (from the checkout's root, with
+its ``.venv``), with the pytest plugin :mod:`_unit_timer` loaded, and prints: the wall time
+of ``make test`` and of pytest alone, each xdist worker's busy time, the sum (the work the
+two cores share), the longest work units, and the goal of issue #15 (``make test`` in
+<= 3 min from a warm ``.venv``).
+
+With ``--baseline REV`` it measures this checkout's ``HEAD`` (committed work only) against the
+commit ``REV`` in the same run: both are cloned into a temporary folder and each first runs
+``make test`` from nothing (no ``.venv``, empty uv and pip download caches of its own, an
+empty numba cache: a fresh clone, as CI has; the baseline first), then ``--rounds`` warm
+rounds alternate the order (A B, B A, ...), so that the machine's drift falls on both. It
+prints every run, the fresh times, the warm medians and their ratio, and the goals of issue
+#15 (<= 5 min fresh, <= 3 min warm). Two clones and 2 + 2 x rounds suites: about 30 min on
+2 cores with the default 2 rounds. The machine's noise is about ±10 % between runs.
 """
 
 from __future__ import annotations
@@ -20,6 +28,7 @@ import collections
 import json
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -28,6 +37,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 GOAL_WARM_S = 180.0
+GOAL_FRESH_S = 300.0
 
 
 def summarize(folder: Path, top: int) -> dict:
@@ -43,22 +53,19 @@ def summarize(folder: Path, top: int) -> dict:
     return {"workers_s": workers, "units_s": dict(longest), "sum_s": sum(workers.values())}
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--top", type=int, default=20)
-    parser.add_argument("--json", type=Path, default=None)
-    args = parser.parse_args(argv)
+def run_suite(root: Path, top: int, extra_env: dict[str, str] | None = None) -> dict:
+    """Run ``make test`` in ``root`` with the unit timer; its times and longest units."""
     with tempfile.TemporaryDirectory() as tmp:
-        env = dict(os.environ, UNIT_TIMER_DIR=tmp)
+        env = dict(os.environ, UNIT_TIMER_DIR=tmp, **(extra_env or {}))
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT / "benchmarks"),
                                                           env.get("PYTHONPATH")]))  # fmt: skip
         env["PYTEST_ADDOPTS"] = " ".join(
             filter(None, [env.get("PYTEST_ADDOPTS"), "-p _unit_timer"])
         )
         t0 = time.perf_counter()
-        done = subprocess.run(["make", "test"], cwd=ROOT, env=env, capture_output=True, text=True)
+        done = subprocess.run(["make", "test"], cwd=root, env=env, capture_output=True, text=True)
         wall = time.perf_counter() - t0
-        report = summarize(Path(tmp), args.top)
+        report = summarize(Path(tmp), top)
     tail = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
     m = re.search(r" in ([0-9.]+)s", tail)
     report.update(
@@ -67,18 +74,82 @@ def main(argv: list[str] | None = None) -> int:
         summary=tail,
         returncode=done.returncode,
     )
-    print(f"make test: {wall:.1f} s (exit {done.returncode}); pytest: {tail}")
+    if done.returncode != 0:
+        sys.stderr.write(done.stdout[-3000:] + done.stderr[-3000:])
+    return report
+
+
+def print_suite(report: dict) -> None:
+    """The printout of one suite: times, the workers' busy time, the longest units."""
+    print(f"make test: {report['make_test_s']:.1f} s (exit {report['returncode']}); "
+          f"pytest: {report['summary']}")  # fmt: skip
     print("worker busy: " + ", ".join(f"{w} {s:.0f} s" for w, s in report["workers_s"].items())
           + f"; sum {report['sum_s']:.0f} s")  # fmt: skip
     for unit, seconds in report["units_s"].items():
         print(f"  {seconds:7.1f} s  {unit}")
-    verdict = "met" if wall <= GOAL_WARM_S else "missed"
-    print(f"goal: make test <= {GOAL_WARM_S:.0f} s from a warm .venv: {verdict}")
+
+
+def against_baseline(rev: str, rounds: int, top: int) -> dict:
+    """Fresh and warm suites of ``rev`` (A) and of this checkout's HEAD (B), alternated."""
+    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, check=True,
+                          capture_output=True, text=True).stdout.strip()  # fmt: skip
+    runs: dict[str, list[dict]] = {"A": [], "B": []}
+    with tempfile.TemporaryDirectory() as work:
+        clones = {"A": Path(work) / "A", "B": Path(work) / "B"}
+        for name, commit in (("A", rev), ("B", head)):
+            subprocess.run(["git", "clone", "-q", str(ROOT), str(clones[name])], check=True)
+            subprocess.run(["git", "checkout", "-q", commit], cwd=clones[name], check=True)
+        order = ["A", "B"] + [n for r in range(rounds) for n in (("A", "B"), ("B", "A"))[r % 2]]
+        for k, name in enumerate(order):
+            caches = {"UV_CACHE_DIR": f"{work}/uv-{name}", "PIP_CACHE_DIR": f"{work}/pip-{name}"}
+            report = run_suite(clones[name], top, caches)
+            report["kind"] = "fresh" if k < 2 else "warm"
+            runs[name].append(report)
+            print(f"{report['kind']:5s} {name}: make test {report['make_test_s']:.1f} s, "
+                  f"pytest {report['pytest_s']} s, workers' busy time {report['sum_s']:.0f} s, "
+                  f"exit {report['returncode']}", flush=True)  # fmt: skip
+    label = {"A": f"baseline {rev}", "B": f"HEAD {head[:7]}"}
+    summary = {}
+    for name in ("A", "B"):
+        fresh = next(r for r in runs[name] if r["kind"] == "fresh")
+        warm = [r["make_test_s"] for r in runs[name] if r["kind"] == "warm"]
+        summary[name] = {"commit": rev if name == "A" else head, "fresh_s": fresh["make_test_s"],
+                         "warm_s": warm, "warm_median_s": statistics.median(warm)}  # fmt: skip
+        print(f"{label[name]:>20s}: fresh {fresh['make_test_s']:.1f} s; warm "
+              + ", ".join(f"{w:.1f}" for w in warm)
+              + f" s (median {summary[name]['warm_median_s']:.1f} s)")  # fmt: skip
+    a, b = summary["A"], summary["B"]
+    print(
+        f"HEAD / baseline: fresh {b['fresh_s'] / a['fresh_s']:.3f}, "
+        f"warm median {b['warm_median_s'] / a['warm_median_s']:.3f}"
+    )
+    for goal, key, limit in (("fresh clone", "fresh_s", GOAL_FRESH_S),
+                             ("warm .venv", "warm_median_s", GOAL_WARM_S)):  # fmt: skip
+        verdict = "met" if b[key] <= limit else "missed"
+        print(f"goal: make test <= {limit:.0f} s from a {goal}: {verdict} ({b[key]:.1f} s)")
+    return {"runs": runs, "summary": summary, "rounds": rounds}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--top", type=int, default=20)
+    parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--baseline", default=None, help="a commit to measure HEAD against")
+    parser.add_argument("--rounds", type=int, default=2)
+    args = parser.parse_args(argv)
+    if args.baseline is not None:
+        report = against_baseline(args.baseline, args.rounds, args.top)
+        failed = any(r["returncode"] != 0 for rs in report["runs"].values() for r in rs)
+    else:
+        report = run_suite(ROOT, args.top)
+        print_suite(report)
+        wall = report["make_test_s"]
+        verdict = "met" if wall <= GOAL_WARM_S else "missed"
+        print(f"goal: make test <= {GOAL_WARM_S:.0f} s from a warm .venv: {verdict}")
+        failed = report["returncode"] != 0
     if args.json is not None:
         args.json.write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
-    if done.returncode != 0:
-        sys.stderr.write(done.stdout[-3000:] + done.stderr[-3000:])
-    return done.returncode
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
