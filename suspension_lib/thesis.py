@@ -68,6 +68,61 @@ def load_table(table_id: str) -> pd.DataFrame:
     return _read_csv(_thesis_dir() / f"table_{table_id.replace('.', '_')}.csv")
 
 
+def table_value(table_id: str, row: str, column: str) -> float:
+    """One number of a thesis table: the ``column`` of the row whose first column is ``row``.
+
+    Read with the standard ``csv`` module, not pandas: parameter sets take their published
+    inputs from here (the existing design of Table 6.1), and loading a set is on the path of
+    every command's start (pandas alone takes 0.3 s to import).
+
+    Parameters
+    ----------
+    table_id : str
+        Table number as printed, one of :data:`TABLES`.
+    row : str
+        The row's key, the value of the table's first column (``"T"`` in Table 6.1).
+    column : str
+        The column's name (``"existing"``).
+
+    Returns
+    -------
+    float
+        The value, in the unit the table prints it in (its ``unit`` column).
+
+    Raises
+    ------
+    KeyError
+        If the table, the row or the column is unknown, or the cell is empty.
+
+    Examples
+    --------
+    >>> from suspension_lib import thesis
+    >>> value = thesis.table_value("6.1", "k", "existing")
+    >>> value == float(thesis.load_table("6.1").set_index("parameter").loc["k", "existing"])
+    True
+    >>> thesis.table_value("6.1", "mass", "existing")
+    Traceback (most recent call last):
+        ...
+    KeyError: "table 6.1 has no row 'mass'; rows: k, V0, Fseal, T, Thyd"
+    """
+    import csv
+
+    _check_id(table_id)
+    path = _thesis_dir() / f"table_{table_id.replace('.', '_')}.csv"
+    with path.open(encoding="utf-8", newline="") as handle:
+        reader = csv.reader(handle)
+        header = next(reader)
+        rows = {r[0]: r for r in reader if r}
+    if row not in rows:
+        raise KeyError(f"table {table_id} has no row {row!r}; rows: {', '.join(rows)}")
+    if column not in header[1:]:
+        raise KeyError(f"table {table_id} has no column {column!r}; columns: {', '.join(header)}")
+    cell = rows[row][header.index(column)].strip()
+    if not cell:
+        raise KeyError(f"table {table_id}, row {row!r}, column {column!r} is empty")
+    return float(cell)
+
+
 def corrections(table_id: str | None = None) -> pd.DataFrame:
     """The OCR corrections applied to the thesis tables.
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 from suspension_lib import thesis
 
@@ -117,8 +118,8 @@ def test_uncertain_corrections_give_an_alternative():
 
 def test_table_provenance_values_equal_the_thesis_table():
     # A parameter value with provenance "table" (the existing design of Table 6.1) is an input
-    # copied into the set's YAML; it must equal data/thesis/table_6_1.csv, so the two copies
-    # can never drift apart.
+    # the set's YAML takes from data/thesis/table_6_1.csv by reference; loaded, it must equal
+    # the table.
     from suspension_lib import params
     from suspension_lib.design.factors import DESIGN_FACTORS
 
@@ -138,3 +139,43 @@ def test_table_provenance_values_equal_the_thesis_table():
             assert value == pytest.approx(existing[factor_of[key]], rel=1e-12), (name, key)
             checked += 1
     assert checked >= 9  # existing_design's five, and the table alternatives of optf and optt
+
+
+def test_bundled_sets_take_table_values_by_reference_not_as_typed_numbers():
+    # Every "Table 6.1" value of a bundled set names its cell ({table, row, column}) instead of
+    # repeating the number, parameters and alternatives alike.
+    from suspension_lib import params
+    from suspension_lib._resources import load_yaml
+
+    referenced = 0
+    for name in params.list_sets():
+        document = load_yaml(params.params_dir().joinpath(f"{name}.yaml").read_text("utf-8"))
+        entries = list(document["parameters"].items())
+        entries += [
+            (k, a) for k, alts in (document.get("alternatives") or {}).items() for a in alts
+        ]
+        for key, entry in entries:
+            if "Table 6.1" not in str(entry.get("source", "")):
+                continue
+            value = entry["value"]
+            assert isinstance(value, dict), (name, key, value)
+            assert value["table"] == "6.1" and value["column"] == "existing", (name, key)
+            referenced += 1
+    assert referenced >= 10  # existing_design's six, and two alternatives each of optf and optt
+
+
+def test_a_table_reference_to_a_missing_cell_is_a_one_line_error():
+    from suspension_lib import params
+
+    doc = yaml.safe_load(params.params_dir().joinpath("existing_design.yaml").read_text("utf-8"))
+    doc["parameters"]["air_volume_m3"]["value"] = {
+        "table": "6.1",
+        "row": "V9",
+        "column": "existing",
+    }
+    with pytest.raises(params.ParameterError) as err:
+        params.ParameterSet.from_document(doc)
+    assert str(err.value) == "air_volume_m3: table 6.1 has no row 'V9'; rows: k, V0, Fseal, T, Thyd"
+    doc["parameters"]["air_volume_m3"]["value"] = {"table": "6.1", "row": "V0"}
+    with pytest.raises(params.ParameterError, match="is {table, row, column}"):
+        params.ParameterSet.from_document(doc)

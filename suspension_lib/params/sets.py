@@ -20,6 +20,9 @@ File layout (see ``data/params/README.md``)::
         source: "App. II, OPTF DIFFUN: M=93.5/32.2"
         us: {expression: M, unit: slug}   # checked against value at load
         note: "..."
+      air_volume_m3:
+        value: {table: "6.1", row: V0, column: existing}   # a thesis table's cell, read
+        ...                                                # from data/thesis/ at load
     alternatives:                 # other published values of the same key
       mass_kg:
         - {label: text, value: 28.8, provenance: text, source: "§4.3"}
@@ -40,7 +43,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from suspension_lib import units
+from suspension_lib import thesis, units
 from suspension_lib._resources import data_dir, load_yaml
 from suspension_lib.params._input import ParameterError, read_text_file
 
@@ -101,6 +104,26 @@ SYSTEM_KEYS: dict[str, KeySpec] = {
     "max_travel_m": KeySpec("m", "Maximum allowable travel z_max (eq. 6.2).", strict=True),
 }
 """The public parameter keys of the suspension system (per fork leg), with units and rules."""
+
+
+def _entry_value(key: str, value: Any) -> float:
+    """A parameter's ``value``: a number, or a cell of a thesis table named by reference.
+
+    ``{table: "6.1", row: T, column: existing}`` is the published value itself, read from
+    ``data/thesis/`` (:func:`suspension_lib.thesis.table_value`): a set that takes an input
+    from a thesis table does not type the number again.
+    """
+    if isinstance(value, Mapping):
+        if set(value) != {"table", "row", "column"}:
+            raise ParameterError(
+                f"{key}: a value taken from a thesis table is {{table, row, column}} "
+                f"(got {dict(value)!r})"
+            )
+        try:
+            value = thesis.table_value(str(value["table"]), str(value["row"]), str(value["column"]))
+        except KeyError as exc:
+            raise ParameterError(f"{key}: {exc.args[0]}") from None
+    return _check_number(key, value)
 
 
 def _check_number(key: str, value: Any) -> float:
@@ -523,7 +546,7 @@ class ParameterSet:
                 raise ParameterError(
                     f"{key}: unit must be {SYSTEM_KEYS[key].unit!r} (got {entry.get('unit')!r})"
                 )
-            values[key] = _check_number(key, entry["value"])
+            values[key] = _entry_value(key, entry["value"])
             provenance[key] = _provenance(key, entry)
             _check_listing_value(key, values[key], provenance[key], names)
         system = SystemParams.from_mapping(values)
@@ -535,7 +558,7 @@ class ParameterSet:
             items = []
             for alt in alts:
                 prov = _provenance(key, alt)
-                value = _check_number(key, alt.get("value"))
+                value = _entry_value(key, alt.get("value"))
                 _check_listing_value(key, value, prov, names)
                 items.append(Alternative(str(alt["label"]), value, prov))
             alternatives[key] = tuple(items)

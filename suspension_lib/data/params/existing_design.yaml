@@ -23,12 +23,12 @@ parameters:
     provenance: text
     source: §4.3 (measured from the static deflection); §2.3 gives 1/6 × (100 + 73) kg
   spring_rate_N_per_m:
-    value: 2067.0
+    value: {table: "6.1", row: k, column: existing}
     unit: N/m
     provenance: table
     source: Table 6.1, existing design, 2.067e3 N/m
   seal_friction_N:
-    value: 1.677
+    value: {table: "6.1", row: Fseal, column: existing}
     unit: N
     provenance: table
     source: Table 6.1, existing design
@@ -50,18 +50,18 @@ parameters:
     provenance: assumed
     source: The system model is turbulent only (§2.3).
   quadratic_damping_compression_kg_per_m:
-    value: 40.92
+    value: {table: "6.1", row: T, column: existing}
     unit: kg/m
     provenance: table
     source: Table 6.1, existing T_p + T_or
     note: The table gives one value; used in both directions (assumed symmetric).
   quadratic_damping_extension_kg_per_m:
-    value: 40.92
+    value: {table: "6.1", row: T, column: existing}
     unit: kg/m
     provenance: assumed
     source: Table 6.1 gives one T_p + T_or; assumed the same in extension.
   hydraulic_stop_damping_kg_per_m:
-    value: 30.58
+    value: {table: "6.1", row: Thyd, column: existing}
     unit: kg/m
     provenance: table
     source: Table 6.1, existing T_hyd
@@ -78,7 +78,7 @@ parameters:
     source: MRT = P0·V0 = 84.55 kPa × 6.934e-4 m³ (Tables 7.4 and 6.1)
     note: Numerically the listing's 58.63 in lbf·ft, unconverted; the listing value is 79.49 J.
   air_volume_m3:
-    value: 6.934e-4
+    value: {table: "6.1", row: V0, column: existing}
     unit: m³
     provenance: table
     source: Table 6.1, existing V0

@@ -60,7 +60,7 @@ parameters:
     provenance: listing
     source: "OPTF, IPERF: FCOUL=5.5"
     us: {expression: FCOUL, unit: lbf}
-    note: Table 6.1 prints 1.677 N = 5.5 × 0.3048, a unit slip (lbf treated as lbf/ft).
+    note: Table 6.1's existing F_seal is 5.5 × 0.3048 N, a unit slip (lbf treated as lbf/ft); see the alternatives.
   guide_friction_N:
     value: 0.0
     unit: N
@@ -86,7 +86,7 @@ parameters:
     provenance: listing
     source: "OPTF, DIFFUN: B/(M*(ASACT+AR)**2)+BOR/M with ASACT=AS while ż > 0"
     us: {expression: "B/(AS+AR)**2+BOR", unit: slug/ft}
-    note: T_p (compression) + T_or. Table 6.1's existing T_p + T_or = 40.92 kg/m has no derivation from the listing.
+    note: T_p (compression) + T_or. Table 6.1's existing T_p + T_or (the set existing_design) has no derivation from the listing.
   quadratic_damping_extension_kg_per_m:
     value: 253.6358
     unit: kg/m
@@ -99,7 +99,7 @@ parameters:
     provenance: listing
     source: "OPTF: BCONE=BOR*(AOR/ACONE)**2 (= ATUBE³·RO/(2·CD²·ACONE²))"
     us: {expression: BCONE, unit: slug/ft}
-    note: Table 6.1 prints 30.58 kg/m; no unit factor reconciles the two.
+    note: Table 6.1 prints another existing T_hyd (the set existing_design); no unit factor reconciles the two.
   hydraulic_stop_travel_m:
     value: 0.21336
     unit: m
@@ -120,7 +120,7 @@ parameters:
     provenance: listing
     source: "OPTF, IPERF: VO=0.01525"
     us: {expression: VO, unit: ft^3}
-    note: Table 6.1 prints 6.934e-4 m³; no conversion reproduces it.
+    note: Table 6.1 prints another existing V0 (see the alternatives); no conversion reproduces it.
   air_area_m2:
     value: 0.001133417
     unit: m²
@@ -160,12 +160,12 @@ alternatives:
       us: {expression: "58.63", unit: lbf*ft}
   seal_friction_N:
     - label: table
-      value: 1.677
+      value: {table: "6.1", row: Fseal, column: existing}
       provenance: table
       source: Table 6.1, existing design
       note: Equals 5.5 lbf × 0.3048, a unit slip.
   air_volume_m3:
     - label: table
-      value: 6.934e-4
+      value: {table: "6.1", row: V0, column: existing}
       provenance: table
       source: Table 6.1, existing design

@@ -57,7 +57,7 @@ parameters:
     provenance: listing
     source: "OPTT, IPER: FCOUL=5.5"
     us: {expression: FCOUL, unit: lbf}
-    note: Table 6.1 prints 1.677 N = 5.5 × 0.3048, a unit slip.
+    note: Table 6.1's existing F_seal is 5.5 × 0.3048 N, a unit slip; see the alternatives.
   guide_friction_N:
     value: 0.0
     unit: N
@@ -143,11 +143,11 @@ alternatives:
       us: {expression: "93.5/32.2", unit: slug}
   seal_friction_N:
     - label: table
-      value: 1.677
+      value: {table: "6.1", row: Fseal, column: existing}
       provenance: table
       source: Table 6.1, existing design
   air_volume_m3:
     - label: table
-      value: 6.934e-4
+      value: {table: "6.1", row: V0, column: existing}
       provenance: table
       source: Table 6.1, existing design
