@@ -165,6 +165,31 @@ def test_compare_refuses_what_is_not_a_results_file(tmp_path):
         runs.compare(tmp_path)
 
 
+def test_the_executed_notebook_is_written_once_the_run_ends(tmp_path, monkeypatch):
+    """Nothing half-written: while its cells run, a chapter's output notebook does not exist
+    (papermill's default saves it before and after every cell: ~90 writes of the whole
+    notebook for chapter 7, 0.7 s of a 12 s run)."""
+    import nbformat
+
+    from suspension_lib.reproduction import pipeline
+
+    source = tmp_path / "source"
+    source.mkdir()
+    probe = "import pathlib\nprint('written before the end:', pathlib.Path('probe.ipynb').exists())"
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_code_cell("results_path = None", metadata={"tags": ["parameters"]}),
+            nbformat.v4.new_code_cell(probe),
+        ]
+    )
+    nbformat.write(nb, source / "probe.ipynb")
+    monkeypatch.setattr(chapters, "notebooks_dir", lambda: source)
+    chapter = chapters.Chapter(key="probe", stem="probe", title="Probe", thesis_chapter=0)
+    out = pipeline.execute_chapter(chapter, tmp_path / "out" / "probe.ipynb")
+    printed = "".join(o.get("text", "") for o in nbformat.read(out, as_version=4).cells[-1].outputs)
+    assert printed == "written before the end: False\n"
+
+
 def test_a_run_without_results_fails_loudly(tmp_path, monkeypatch):
     """A notebook that wrote no results.json (e.g. SUSPENSION_RESULTS_DIR redirected it) is a
     failure, not a run whose ``results`` path does not exist."""

@@ -220,6 +220,11 @@ def execute_chapter(
         progress_bar=progress,
         log_output=False,
         report_mode=False,
+        # Written once, when the run ends or a cell fails (papermill writes the partial
+        # notebook before raising), not before and after every cell: nothing half-written
+        # in the output folder, and ~90 writes of the whole notebook fewer for chapter 7
+        # (11.0 s against 11.7 s of its user-set run, two runs each).
+        request_save_on_cell_execute=False,
         config=_kernel_config(),
     )
     nb = nbformat.read(output, as_version=4)
