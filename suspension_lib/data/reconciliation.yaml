@@ -81,8 +81,8 @@ rows:
     verdict: unexplained
     explanation: >
       No combination of the listing's piston, orifice and stop coefficients, densities or unit
-      factors gives 40.92 kg/m. Nearest: T_or alone with RO = 1.709 (43.35 kg/m) and App. III's
-      T (35.94 kg/m).
+      factors gives Table 6.1's value. Nearest: T_or alone with RO = 1.709 (43.35 kg/m) and
+      App. III's T (35.94 kg/m).
   - id: T_extension
     quantity: Quadratic damping T_p + T_or (extension)
     unit: kg/m
