@@ -8,7 +8,9 @@ time of, in the same run and alternating:
 * ``suspension params list`` (a command without physics),
 * ``suspension simulate steady-state optf --amplitude-mm 12.7 --frequency-hz 1.5 --json``
   (one point, with the compiled engine loaded from a warm numba cache),
-* the same point as the command ran before issue #15's start-up work (the baseline).
+* the same point as the command ran before issue #15's start-up work (the baseline),
+* the same point with numba's lowering registries loaded before its cached code is (what the
+  command did before it loaded cached code without them).
 
 Medians of ``--repeats`` runs; the steady-state point is run once before timing so the cache
 is warm. The issue's goal is a steady-state point in ≤ 0.6 s of process time.
@@ -53,6 +55,18 @@ CASES["steady-state, numba imported as usual"] = [
     "-c",
     "import numba, sys; from suspension_lib.cli.main import main; "
     "sys.exit(main(" + repr(CASES["suspension simulate steady-state"][2:]) + "))",
+]
+# The same point with numba's lowering registries loaded before the cached code, as the
+# command did until numba's cache loading skipped them (cli.main's
+# _load_cached_code_without_registries): what that change saves, in the same run.
+CASES["steady-state, registries loaded first"] = [
+    "-c",
+    "import sys; import suspension_lib.cli.main as m\n"
+    "def refresh():\n"
+    "    from numba.core.registry import cpu_target\n"
+    "    cpu_target.target_context.refresh()\n"
+    "m._load_cached_code_without_registries = refresh\n"
+    "sys.exit(m.main(" + repr(CASES["suspension simulate steady-state"][2:]) + "))",
 ]
 GOAL_S = 0.6
 

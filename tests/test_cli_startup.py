@@ -55,6 +55,34 @@ def test_lean_numba_import_hides_nothing_afterwards() -> None:
     assert proc.stdout.split() == ["14.0", "2.0"]
 
 
+def test_cached_code_loads_without_numba_lowering_registries() -> None:
+    """A steady-state point through the command loads the engine from numba's cache without
+    the registries only compiling needs, gives the library's value to the bit, and a function
+    compiled afterwards in the same process still works (the compiler loads them itself)."""
+    code = (
+        "import sys, io, json, contextlib\n"
+        "from suspension_lib.cli.main import main\n"
+        "out = io.StringIO()\n"
+        "argv = ['simulate', 'steady-state', 'optf', '--amplitude-mm', '12.7',\n"
+        "        '--frequency-hz', '1.5', '--json']\n"
+        "with contextlib.redirect_stdout(out):\n"
+        "    status = main(argv)\n"
+        "loaded = sorted(m for m in ('numba.np.linalg', 'numba.typed.typeddict',\n"
+        "                            'numba.np.random.generator_methods') if m in sys.modules)\n"
+        "from suspension_lib import params\n"
+        "from suspension_lib.model.harmonic import steady_state\n"
+        "r = steady_state(params.load('optf').system, 0.0127, 1.5)\n"
+        "same = json.loads(out.getvalue())['transmissibility'] == r.transmissibility\n"
+        "import numba, numpy as np\n"
+        "f = numba.njit(lambda x: np.linalg.norm(x))\n"
+        "print(status, loaded, same, f(np.array([3.0, 4.0])))\n"
+    )
+    _python(code)  # the first run may compile (a cold cache loads the registries)
+    proc = _python(code)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.split() == ["0", "[]", "True", "5.0"]
+
+
 def test_openblas_setting_does_not_leak_into_child_processes() -> None:
     proc = _python("import os, suspension_lib.cli\nprint(os.environ.get('OPENBLAS_NUM_THREADS'))")
     assert proc.returncode == 0, proc.stderr

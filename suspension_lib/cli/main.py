@@ -79,10 +79,11 @@ def _import_numba_lean() -> None:
     so its probe fails as if the package were not installed; afterwards the entry is
     removed, and later imports (chapter 7's SciPy) work as usual. numba's scan of the
     installed packages for third-party ``numba_extensions`` entry points (importlib.metadata,
-    which the command never needs) is marked done. Only the command line does this; the
-    library imports numba normally. The cyclic garbage collector is paused meanwhile: the
-    objects numba creates live as long as the process, and collecting while they are made
-    only traverses them again and again.
+    which the command never needs) is marked done, and compiled code is loaded from numba's
+    cache without its lowering registries (:func:`_load_cached_code_without_registries`).
+    Only the command line does this; the library imports numba normally. The cyclic garbage
+    collector is paused meanwhile: the objects numba creates live as long as the process,
+    and collecting while they are made only traverses them again and again.
     """
     if "numba" in sys.modules:
         return
@@ -93,16 +94,48 @@ def _import_numba_lean() -> None:
     gc.disable()
     try:
         from numba.core import entrypoints
-        from numba.core.registry import cpu_target
 
         entrypoints._already_initialized = True
-        cpu_target.target_context.refresh()
+        _load_cached_code_without_registries()
     finally:
         for name in hidden:
             if sys.modules.get(name, 0) is None:
                 del sys.modules[name]
         if collecting:
             gc.enable()
+
+
+def _load_cached_code_without_registries() -> None:
+    """Load compiled functions from numba's cache without first loading what compiling needs.
+
+    numba's ``Cache.load_overload`` refreshes the CPU target before it loads a cached
+    function: it imports and installs every lowering registry (linalg, random, typed
+    containers, datetime, ...: about 250 registries, 0.15-0.25 s of process time, issue #15),
+    which only compiling uses. Loading cached code needs the NRT (the compiled code calls
+    its memory functions; ``rtsys.initialize`` is what the refresh does first) and the cached
+    library itself. This replaces the method for the process with one that initializes the
+    NRT and loads. A cache miss still compiles as usual: numba's compiler refreshes both
+    contexts itself before it compiles (``numba.core.compiler``), so the registries are
+    loaded then. With a numba whose cache lacks the private methods this relies on, nothing
+    is replaced and the usual refresh runs (same results, slower start).
+    """
+    from numba.core import caching
+    from numba.core.runtime import rtsys
+
+    cache = caching.Cache
+    if not all(hasattr(cache, m) for m in ("_load_overload", "_guard_against_spurious_io_errors")):
+        from numba.core.registry import cpu_target
+
+        cpu_target.target_context.refresh()
+        return
+
+    def load_overload(self: Any, sig: Any, target_context: Any) -> Any:
+        rtsys.initialize(target_context)
+        with self._guard_against_spurious_io_errors():
+            return self._load_overload(sig, target_context)
+        return None  # the guard swallowed an I/O error: compile instead
+
+    cache.load_overload = load_overload
 
 
 def _if_loaded(module: str, name: str) -> tuple[type[BaseException], ...]:
