@@ -124,6 +124,34 @@ def test_laboratory_dhlfm_linear_limit_is_exact(stochastic_system, field):
     )
 
 
+def test_laboratory_dhlfm_meets_its_equations_where_the_guide_matches_the_seal(
+    stochastic_system, field
+):
+    """The book's laboratory model (F_g = F_seal): every line converges, and each line's
+    result satisfies the equivalent linear system it claims, written out here: ``|X/Y|² =
+    (k² + (cω)²)/((k − mω²)² + ((c + c_g)ω)²)`` with ``c_g = F_g/(ωX/√2)``, ``c`` the force
+    law ``L + T v + F_seal/v`` at ``v = ωZ/√2`` and ``k`` the force stiffness at Z. (The
+    relaxation alone left 23 of the 40 lines drifting after 20000 steps, up to 3.7× off.)"""
+    s = stochastic_system
+    guide = s.seal_friction_N
+    lab = linearization.laboratory_dhlfm(s, field, guide_friction_N=guide)
+    assert set(lab.exit_reason) == {"converged"}
+    terms = linearization.NonlinearTerms.from_params(s)
+    w, amp, sa = field.omega_rad_per_s, field.amplitudes_m(), field.ms_acceleration_m2_per_s4
+    m, c, k = s.mass_kg, lab.equivalent_damping_N_s_per_m, lab.equivalent_stiffness_N_per_m
+    x = np.sqrt(lab.ms_acceleration / sa) * amp
+    z = lab.rms_displacement_m / linearization.RMS_FACTOR
+    cg = guide / (w * x / math.sqrt(2.0))
+    ha2 = (k**2 + (c * w) ** 2) / ((k - m * w**2) ** 2 + ((c + cg) * w) ** 2)
+    np.testing.assert_allclose(lab.ms_acceleration, ha2 * sa, rtol=1e-9)
+    hz2 = ((m * w**2) ** 2 + (cg * w) ** 2) / ((k - m * w**2) ** 2 + ((c + cg) * w) ** 2)
+    np.testing.assert_allclose(z, np.sqrt(hz2) * amp, rtol=1e-9)
+    v = w * z / math.sqrt(2.0)
+    law = terms.laminar_N_s_per_m + terms.quadratic_kg_per_m * v + terms.coulomb_N / v
+    np.testing.assert_allclose(c, law, rtol=1e-9)
+    np.testing.assert_allclose(k, linearization.force_stiffness(z, terms), rtol=1e-9)
+
+
 def test_energy_residual_and_damping_parts(stochastic_system, field):
     dhlem = linearization.linearize(stochastic_system, field, "DHLEM")
     assert np.nanmax(linearization.energy_residual(dhlem, stochastic_system)) < 1e-9

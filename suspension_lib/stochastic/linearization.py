@@ -1252,7 +1252,15 @@ def _guided_line(
     and air terms are linearized as DHLFM does (:func:`force_damping`, :func:`force_stiffness`
     at the relative amplitude Z); the guide friction the same way at the absolute amplitude
     X (``c_g = F_g/(ωX/√2)``). Both are relaxed as the listing relaxes ``c``
-    (``c ← (c + C2)/2``). Returns ``X/Y``, ``Z/Y``, ``c``, ``c_g``, ``k``, iterations, exit.
+    (``c ← (c + C2)/2``), from the listing's start. Returns ``X/Y``, ``Z/Y``, ``c``, ``c_g``,
+    ``k``, iterations, exit.
+
+    The relaxation of ``c_g`` can converge very slowly: where the guide friction is about the
+    seal friction, ``c_g``'s own map has a slope near 1 (with ``F_g = F_seal``, 23 of the 40
+    field-spectrum lines were still drifting after 20000 relaxations, their spectrum up to
+    3.7 times off). A line not converged after :data:`GUIDE_RELAXATION_LIMIT` relaxations
+    goes on from where the relaxation has got to (:func:`_guided_root`): the fixed point
+    it is heading for, found as a root in ``c_g``.
     """
     if amplitude <= 0.0:
         return 0j, 0j, math.nan, math.nan, math.nan, 0, "no excitation"
@@ -1283,6 +1291,120 @@ def _guided_line(
         if not math.isfinite(cg) or cg >= cap:
             return 0j, -1.0 + 0j, c, math.inf, k, it, "held (guide)"
         if not (ok_c and ok_g):
+            if guide_N > 0 and it == GUIDE_RELAXATION_LIMIT:
+                return _guided_root(terms, guide_N, omega, amplitude, tol, c, cg, k, it)
+            continue
+        if not terms.air_on:
+            return x_ratio, z_ratio, c, cg, k, it, "converged"
+        k_old = k
+        k = float(force_stiffness(z, terms))
+        if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
+            return x_ratio, z_ratio, c, cg, k, it, "converged"
+    return x_ratio, z_ratio, c, cg, k, tol.max_iterations, "max iterations"
+
+
+GUIDE_RELAXATION_LIMIT = 1000
+"""Relaxations of the laboratory DHLFM (:func:`_guided_line`) after which a line not yet
+converged is solved as a root in the guide damping (:func:`_guided_root`). Lines that meet
+the rule sooner are the relaxation's own result; the fixed point is the same either way."""
+GUIDE_BRACKET_STEPS = 200
+"""Doubling steps of ``c_g`` at most while :func:`_guided_root` brackets its root."""
+
+
+def _guided_root(
+    terms: NonlinearTerms,
+    guide_N: float,
+    omega: float,
+    amplitude: float,
+    tol: Tolerances,
+    c: float,
+    cg: float,
+    k: float,
+    used: int,
+) -> tuple[complex, complex, float, float, float, int, str]:
+    """The fixed point the laboratory DHLFM's relaxation is heading for, as a root in ``c_g``.
+
+    With ``c_g`` held, ``c`` and ``k`` are relaxed as before, starting from the relaxation's
+    state ``(c, k)`` (so on its branch: a stuck seal can be a second, self-consistent
+    solution): :func:`_guided_relaxation`. The guide's law then gives ``φ(c_g) = F_g/(ωX/√2)``
+    and the line's fixed point is a root of ``e(s) = ln φ − s``, ``s = ln c_g``. The root is
+    bracketed from the relaxation's ``c_g`` outward (doubling steps toward the sign of ``e``)
+    and found with Brent's method to ``damping_rtol`` in ``c_g``. A bracket that reaches the
+    damping cap with ``e ≥ 0`` is a mass held by the guide (``held (guide)``, as the
+    relaxation reports it). ``used`` relaxations were spent before; the total is returned.
+    """
+    from scipy.optimize import brentq
+
+    cap = _DAMPING_CAP["DHLFM"]
+    rms_omega = RMS_FACTOR * omega
+    start = (c, k)
+
+    def at(log_cg: float) -> tuple[complex, complex, float, float, float, int, str]:
+        nonlocal used
+        out = _guided_relaxation(terms, math.exp(log_cg), omega, amplitude, tol, *start)
+        used += out[5]
+        return out
+
+    def excess(log_cg: float) -> float:
+        x = abs(at(log_cg)[0]) * amplitude
+        return math.log(guide_N / (rms_omega * x)) - log_cg if x > 0.0 else math.inf
+
+    top = math.log(cap)
+    a = math.log(cg)
+    ea = excess(a)
+    step = math.log(2.0) if ea > 0.0 else -math.log(2.0)
+    b, eb = a, ea
+    # e → +∞ as c_g → 0 (X tends to the free fork's), so a search downward ends; upward it
+    # ends at the cap. The bound on the steps only guards against a non-finite e.
+    for _ in range(GUIDE_BRACKET_STEPS):
+        if eb == 0.0 or (eb > 0.0) != (ea > 0.0):
+            break
+        a, ea = b, eb
+        b = min(a + step, top)
+        eb = excess(b)
+        if b >= top and eb > 0.0:
+            return 0j, -1.0 + 0j, c, math.inf, k, used, "held (guide)"
+    else:
+        return *at(b)[:5], used, "max iterations"
+    root, info = brentq(
+        excess, min(a, b), max(a, b), xtol=tol.damping_rtol, maxiter=tol.max_iterations,
+        full_output=True, disp=False,
+    )  # fmt: skip
+    x_ratio, z_ratio, c, cg, k, _, reason = at(root)
+    if reason == "converged" and not info.converged:
+        reason = "max iterations"
+    return x_ratio, z_ratio, c, cg, k, used, reason
+
+
+def _guided_relaxation(
+    terms: NonlinearTerms,
+    cg: float,
+    omega: float,
+    amplitude: float,
+    tol: Tolerances,
+    c: float,
+    k: float,
+) -> tuple[complex, complex, float, float, float, int, str]:
+    """DHLFM's relaxation of ``c`` and ``k`` from ``(c, k)`` with the guide damping ``c_g``
+    held; returns what :func:`_guided_line` returns."""
+    m = terms.mass_kg
+    cap = _DAMPING_CAP["DHLFM"]
+    x_ratio, z_ratio = 0j, 0j
+    for it in range(1, tol.max_iterations + 1):
+        d = complex(k - m * omega * omega, omega * (c + cg))
+        x_ratio = complex(k, omega * c) / d
+        z_ratio = complex(m * omega * omega, -omega * cg) / d
+        z = abs(z_ratio) * amplitude
+        c2 = float(
+            force_damping(
+                omega, z, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
+            )
+        )
+        ok_c = math.isfinite(c2) and abs(c - c2) <= tol.damping_rtol * abs(c2)
+        c = 0.5 * (c + c2)
+        if not math.isfinite(c) or c >= cap or z <= tol.min_amplitude_m:
+            return 1.0 + 0j, 0j, math.inf, cg, k, it, "stuck (seal)"
+        if not ok_c:
             continue
         if not terms.air_on:
             return x_ratio, z_ratio, c, cg, k, it, "converged"
