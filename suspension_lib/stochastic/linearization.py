@@ -1264,43 +1264,9 @@ def _guided_line(
     """
     if amplitude <= 0.0:
         return 0j, 0j, math.nan, math.nan, math.nan, 0, "no excitation"
-    m = terms.mass_kg
-    cap = _DAMPING_CAP["DHLFM"]
-    c, cg, k = (
-        START_DAMPING_N_S_PER_M,
-        (START_DAMPING_N_S_PER_M if guide_N > 0 else 0.0),
-        (terms.spring_rate_N_per_m),
-    )
-    for it in range(1, tol.max_iterations + 1):
-        d = complex(k - m * omega * omega, omega * (c + cg))
-        x_ratio = complex(k, omega * c) / d
-        z_ratio = complex(m * omega * omega, -omega * cg) / d
-        z = abs(z_ratio) * amplitude
-        x = abs(x_ratio) * amplitude
-        c2 = float(
-            force_damping(
-                omega, z, terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m
-            )
-        )
-        cg2 = float(force_damping(omega, x, coulomb_N=guide_N)) if guide_N > 0 else 0.0
-        ok_c = math.isfinite(c2) and abs(c - c2) <= tol.damping_rtol * abs(c2)
-        ok_g = guide_N <= 0 or (math.isfinite(cg2) and abs(cg - cg2) <= tol.damping_rtol * cg2)
-        c, cg = 0.5 * (c + c2), 0.5 * (cg + cg2)
-        if not math.isfinite(c) or c >= cap or z <= tol.min_amplitude_m:
-            return 1.0 + 0j, 0j, math.inf, cg, k, it, "stuck (seal)"
-        if not math.isfinite(cg) or cg >= cap:
-            return 0j, -1.0 + 0j, c, math.inf, k, it, "held (guide)"
-        if not (ok_c and ok_g):
-            if guide_N > 0 and it == GUIDE_RELAXATION_LIMIT:
-                return _guided_root(terms, guide_N, omega, amplitude, tol, c, cg, k, it)
-            continue
-        if not terms.air_on:
-            return x_ratio, z_ratio, c, cg, k, it, "converged"
-        k_old = k
-        k = float(force_stiffness(z, terms))
-        if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
-            return x_ratio, z_ratio, c, cg, k, it, "converged"
-    return x_ratio, z_ratio, c, cg, k, tol.max_iterations, "max iterations"
+    cg = START_DAMPING_N_S_PER_M if guide_N > 0 else 0.0
+    start = (START_DAMPING_N_S_PER_M, cg, terms.spring_rate_N_per_m)
+    return _guided_relaxation(terms, guide_N, omega, amplitude, tol, start, hold_guide=False)
 
 
 GUIDE_RELAXATION_LIMIT = 1000
@@ -1317,9 +1283,7 @@ def _guided_root(
     omega: float,
     amplitude: float,
     tol: Tolerances,
-    c: float,
-    cg: float,
-    k: float,
+    state: tuple[float, float, float],
     used: int,
 ) -> tuple[complex, complex, float, float, float, int, str]:
     """The fixed point the laboratory DHLFM's relaxation is heading for, as a root in ``c_g``.
@@ -1337,11 +1301,13 @@ def _guided_root(
 
     cap = _DAMPING_CAP["DHLFM"]
     rms_omega = RMS_FACTOR * omega
-    start = (c, k)
+    c, cg, k = state  # every relaxation at a held c_g starts from the relaxation's c and k
 
     def at(log_cg: float) -> tuple[complex, complex, float, float, float, int, str]:
         nonlocal used
-        out = _guided_relaxation(terms, math.exp(log_cg), omega, amplitude, tol, *start)
+        out = _guided_relaxation(
+            terms, guide_N, omega, amplitude, tol, (c, math.exp(log_cg), k), hold_guide=True
+        )
         used += out[5]
         return out
 
@@ -1378,17 +1344,24 @@ def _guided_root(
 
 def _guided_relaxation(
     terms: NonlinearTerms,
-    cg: float,
+    guide_N: float,
     omega: float,
     amplitude: float,
     tol: Tolerances,
-    c: float,
-    k: float,
+    state: tuple[float, float, float],
+    hold_guide: bool,
 ) -> tuple[complex, complex, float, float, float, int, str]:
-    """DHLFM's relaxation of ``c`` and ``k`` from ``(c, k)`` with the guide damping ``c_g``
-    held; returns what :func:`_guided_line` returns."""
+    """The listing's relaxation of the laboratory DHLFM at one line, from ``(c, c_g, k)``.
+
+    ``c`` (and ``c_g`` unless ``hold_guide``) relax as ``c ← (c + C2)/2``, ``k`` is updated
+    once ``c`` has converged; the system and the returned values are those of
+    :func:`_guided_line`. With ``hold_guide`` the guide damping stays ``c_g`` (what
+    :func:`_guided_root` solves for); otherwise a line not converged after
+    :data:`GUIDE_RELAXATION_LIMIT` relaxations goes on in :func:`_guided_root`.
+    """
     m = terms.mass_kg
     cap = _DAMPING_CAP["DHLFM"]
+    c, cg, k = state
     x_ratio, z_ratio = 0j, 0j
     for it in range(1, tol.max_iterations + 1):
         d = complex(k - m * omega * omega, omega * (c + cg))
@@ -1401,10 +1374,20 @@ def _guided_relaxation(
             )
         )
         ok_c = math.isfinite(c2) and abs(c - c2) <= tol.damping_rtol * abs(c2)
+        ok_g = True
+        if not hold_guide:
+            x = abs(x_ratio) * amplitude
+            cg2 = float(force_damping(omega, x, coulomb_N=guide_N)) if guide_N > 0 else 0.0
+            ok_g = guide_N <= 0 or (math.isfinite(cg2) and abs(cg - cg2) <= tol.damping_rtol * cg2)
+            cg = 0.5 * (cg + cg2)
         c = 0.5 * (c + c2)
         if not math.isfinite(c) or c >= cap or z <= tol.min_amplitude_m:
             return 1.0 + 0j, 0j, math.inf, cg, k, it, "stuck (seal)"
-        if not ok_c:
+        if not hold_guide and (not math.isfinite(cg) or cg >= cap):
+            return 0j, -1.0 + 0j, c, math.inf, k, it, "held (guide)"
+        if not (ok_c and ok_g):
+            if not hold_guide and guide_N > 0 and it == GUIDE_RELAXATION_LIMIT:
+                return _guided_root(terms, guide_N, omega, amplitude, tol, (c, cg, k), it)
             continue
         if not terms.air_on:
             return x_ratio, z_ratio, c, cg, k, it, "converged"
