@@ -77,7 +77,10 @@ def test_cached_code_loads_without_numba_lowering_registries() -> None:
         "f = numba.njit(lambda x: np.linalg.norm(x))\n"
         "print(status, loaded, same, f(np.array([3.0, 4.0])))\n"
     )
-    _python(code)  # the first run may compile (a cold cache loads the registries)
+    warm = "import io, contextlib\nfrom suspension_lib.cli.main import main\n"
+    warm += "with contextlib.redirect_stdout(io.StringIO()):\n"
+    warm += "    main(['simulate', 'steady-state', 'optf', '--amplitude-mm', '12.7'])\n"
+    _python(warm)  # a cold cache compiles here (and loads the registries for it)
     proc = _python(code)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.split() == ["0", "[]", "True", "5.0"]
