@@ -1428,7 +1428,10 @@ def laboratory_dhlfm(
     -------
     LinearizationResult
         ``method`` ``"DHLFM"``, ``case`` ``"laboratory"``; ``equivalent_damping_N_s_per_m``
-        is the relative (seal and damper) c per line.
+        is the relative (seal and damper) c per line. ``exit_reason`` per line:
+        ``converged``, ``stuck (seal)`` (z = 0, the mass moves with the base), ``held
+        (guide)`` (x = 0), ``no excitation`` or ``max iterations`` (not converged; see
+        :func:`_guided_line`).
 
     Examples
     --------
