@@ -56,7 +56,7 @@ from pathlib import Path
 import numpy as np
 
 from suspension_lib._resources import DATA_DIR_ENV, data_dir, load_yaml
-from suspension_lib._roots import brentq
+from suspension_lib._roots import brentq_python
 from suspension_lib.model import MODELS
 from suspension_lib.model.forces import (
     N_Q,
@@ -347,7 +347,9 @@ def _solve_sag(p: np.ndarray, q: np.ndarray, weight: float, max_travel_m: float)
     hi = max_travel_m
     while residual(hi) < 0.0:
         hi = hi + 0.01 * max_travel_m
-    return float(brentq(residual, 0.0, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+    # SciPy's Brent iterates without importing scipy.optimize (one root per design: a
+    # one-point command would spend 0.4 s importing it).
+    return brentq_python(residual, 0.0, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps)
 
 
 def static_tyre_deflection_m(system: SystemParams, phys: PhysicalParams | None = None) -> float:
