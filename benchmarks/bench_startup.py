@@ -10,7 +10,9 @@ time of, in the same run and alternating:
   (one point, with the compiled engine loaded from a warm numba cache),
 * the same point as the command ran before issue #15's start-up work (the baseline),
 * the same point with numba's lowering registries loaded before its cached code is (what the
-  command did before it loaded cached code without them).
+  command did before it loaded cached code without them),
+* one point of the physical model, and the same with ``scipy.optimize`` imported first (what
+  its sag solver did before it had a root finder of its own).
 
 Medians of ``--repeats`` runs; the steady-state point is run once before timing so the cache
 is warm. The issue's goal is a steady-state point in ≤ 0.6 s of process time.
@@ -67,6 +69,16 @@ CASES["steady-state, registries loaded first"] = [
     "    cpu_target.target_context.refresh()\n"
     "m._load_cached_code_without_registries = refresh\n"
     "sys.exit(m.main(" + repr(CASES["suspension simulate steady-state"][2:]) + "))",
+]
+# One point of the physical model: its static sag is a root, solved without importing
+# scipy.optimize (_roots.brentq_python); the second case imports it first, as the sag solver
+# did before.
+PHYSICAL = [*CASES["suspension simulate steady-state"][2:], "--model", "physical"]
+CASES["simulate steady-state --model physical"] = ["-m", "suspension_lib.cli.main", *PHYSICAL]
+CASES["physical, scipy.optimize imported first"] = [
+    "-c",
+    "import sys, scipy.optimize; from suspension_lib.cli.main import main; "
+    "sys.exit(main(" + repr(PHYSICAL) + "))",
 ]
 GOAL_S = 0.6
 
