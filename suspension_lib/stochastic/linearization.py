@@ -120,6 +120,7 @@ from typing import Any
 import numpy as np
 
 from suspension_lib import units
+from suspension_lib._roots import brentq
 from suspension_lib.model import forces
 from suspension_lib.params import ParameterError, SystemParams
 from suspension_lib.stochastic.spectra import Spectrum
@@ -1297,8 +1298,6 @@ def _guided_root(
     damping cap with ``e ≥ 0`` is a mass held by the guide (``held (guide)``, as the
     relaxation reports it). ``used`` relaxations were spent before; the total is returned.
     """
-    from scipy.optimize import brentq
-
     cap = _DAMPING_CAP["DHLFM"]
     rms_omega = RMS_FACTOR * omega
     c, cg, k = state  # every relaxation at a held c_g starts from the relaxation's c and k
@@ -1332,13 +1331,13 @@ def _guided_root(
             return 0j, -1.0 + 0j, c, math.inf, k, used, "held (guide)"
     else:
         return *at(b)[:5], used, "max iterations"
-    root, info = brentq(
-        excess, min(a, b), max(a, b), xtol=tol.damping_rtol, maxiter=tol.max_iterations,
-        full_output=True, disp=False,
-    )  # fmt: skip
+    try:
+        root = brentq(
+            excess, min(a, b), max(a, b), xtol=tol.damping_rtol, maxiter=tol.max_iterations
+        )
+    except RuntimeError:  # Brent did not converge within max_iterations
+        return *at(b)[:5], used, "max iterations"
     x_ratio, z_ratio, c, cg, k, _, reason = at(root)
-    if reason == "converged" and not info.converged:
-        reason = "max iterations"
     return x_ratio, z_ratio, c, cg, k, used, reason
 
 
