@@ -6,6 +6,10 @@ starts last while the other worker idles. A unit is one file (its module fixture
 once; a notebook's cells share one kernel, in order), the Dask files together, or one test
 of :data:`ONE_UNIT_PER_TEST`.
 
+Kernels: nbval's kernels are started over Unix-domain sockets, as the pipeline's
+(:mod:`suspension_lib.reproduction.kernels`, which says why: over TCP a kernel can lose one of
+its ports to the Dask tests on the other worker and die before it answers).
+
 Doctests: only the package's modules are collected: the bundled notebooks and data are not Python
 sources, and ``cli/__main__.py`` would run the command line on import. Figures use the
 non-interactive Agg backend. Every doctest sees ``np`` (NumPy), runs in a temporary folder
@@ -14,6 +18,7 @@ and writes chapter results there (never into ``book/``).
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from pathlib import Path
 
@@ -24,6 +29,31 @@ collect_ignore = [
     "suspension_lib/data",
     "suspension_lib/cli/__main__.py",
 ]
+
+
+def pytest_configure(config):
+    """nbval's kernels over Unix-domain sockets (:mod:`suspension_lib.reproduction.kernels`).
+
+    nbval builds each kernel's ``KernelManager`` itself, with no configuration to pass, so
+    the name its ``start_new_kernel`` looks up is replaced, for this process, by one that
+    adds the socket settings of one more kernel. The sockets' folder goes at the end.
+    """
+    try:
+        import nbval.kernel
+    except ImportError:
+        return
+    from suspension_lib.reproduction.kernels import kernel_sockets
+
+    stack = contextlib.ExitStack()
+    next_kernel = stack.enter_context(kernel_sockets())
+    config.add_cleanup(stack.close)
+    manager = nbval.kernel.KernelManager
+
+    def kernel_manager(**kwargs):
+        return manager(**next_kernel(), **kwargs)
+
+    nbval.kernel.KernelManager = kernel_manager
+    config.add_cleanup(lambda: setattr(nbval.kernel, "KernelManager", manager))
 
 
 @pytest.fixture(autouse=True)

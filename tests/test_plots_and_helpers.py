@@ -20,6 +20,7 @@ from suspension_lib import (
 from suspension_lib.dampers import ForkDamperParams, ShockParams, fork, rig, tables  # noqa: E402
 from suspension_lib.model import harmonic, transient  # noqa: E402
 from suspension_lib.performance import indices  # noqa: E402
+from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets  # noqa: E402
 from suspension_lib.stochastic import linearization, report, spectra  # noqa: E402
 from suspension_lib.stochastic import sm50 as truth  # noqa: E402
 
@@ -270,7 +271,9 @@ def test_a_figure_in_a_kernel_is_drawn_only_for_its_png():
         "print(DRAWS)",
     ]
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])
-    nbclient.NotebookClient(nb, kernel_name="python3", timeout=120).execute()
+    with kernel_sockets() as next_kernel:
+        config = kernel_config(next_kernel())
+        nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, config=config).execute()
     shown = [
         sum("image/png" in out.get("data", {}) for out in cell.outputs) for cell in nb.cells[1:4]
     ]

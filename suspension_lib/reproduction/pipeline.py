@@ -25,6 +25,7 @@ from suspension_lib._resources import book_dir, checkout_root, load_yaml, requir
 from suspension_lib.params._input import unwritable_folder
 from suspension_lib.reproduction import chapters as chapters_mod
 from suspension_lib.reproduction.chapters import Chapter, notebook_parameters, source_digest
+from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets
 from suspension_lib.reproduction.runs import ChapterFailed, check_inputs, dumps_strict, run_record
 from suspension_lib.reproduction.scorecard import RESULTS_DIR_ENV, render_markdown, results_dir
 
@@ -143,29 +144,6 @@ def coerce_parameters(chapter: Chapter, raw: Mapping[str, str]) -> dict[str, Any
     return parsed
 
 
-def _kernel_config() -> Any:
-    """Kernel-manager settings: CurveZMQ transport encryption where the kernel supports it.
-
-    The kernel talks to papermill over loopback TCP; without keys ipykernel warns on every
-    run that the traffic is unencrypted. ``"auto"`` has jupyter_client provision Curve keys
-    when the kernelspec declares support (ipykernel's does), so the warning only remains
-    where encryption cannot be had.
-
-    The kernel's own log is kept to critical messages: when papermill tears a kernel down
-    after a failed cell, ipykernel may log "KeyboardInterrupt caught in kernel" on the
-    inherited stderr, which would break the one-line error of ``suspension run`` (a cell's
-    error is in the notebook's outputs, not in that log).
-    """
-    from traitlets.config import Config
-
-    return Config(
-        {
-            "KernelManager": {"transport_encryption": "auto"},
-            "NotebookClient": {"extra_arguments": ["--IPKernelApp.log_level=CRITICAL"]},
-        }
-    )
-
-
 def execute_chapter(
     chapter: Chapter,
     output: Path,
@@ -211,22 +189,23 @@ def execute_chapter(
     params = dict(parameters or {})
     if results_name is not None:
         params["results_path"] = results_name
-    papermill.execute_notebook(
-        str(chapter.source),
-        str(output),
-        parameters=params,
-        kernel_name=KERNEL_NAME,
-        cwd=str(output.parent),
-        progress_bar=progress,
-        log_output=False,
-        report_mode=False,
-        # Written once, when the run ends or a cell fails (papermill writes the partial
-        # notebook before raising), not before and after every cell: nothing half-written
-        # in the output folder, and ~90 writes of the whole notebook fewer for chapter 7
-        # (11.0 s against 11.7 s of its user-set run, two runs each).
-        request_save_on_cell_execute=False,
-        config=_kernel_config(),
-    )
+    with kernel_sockets() as next_kernel:  # not TCP ports: see reproduction.kernels
+        papermill.execute_notebook(
+            str(chapter.source),
+            str(output),
+            parameters=params,
+            kernel_name=KERNEL_NAME,
+            cwd=str(output.parent),
+            progress_bar=progress,
+            log_output=False,
+            report_mode=False,
+            # Written once, when the run ends or a cell fails (papermill writes the partial
+            # notebook before raising), not before and after every cell: nothing half-written
+            # in the output folder, and ~90 writes of the whole notebook fewer for chapter 7
+            # (11.0 s against 11.7 s of its user-set run, two runs each).
+            request_save_on_cell_execute=False,
+            config=kernel_config(next_kernel()),
+        )
     nb = nbformat.read(output, as_version=4)
     nb.metadata.pop("papermill", None)  # timings and absolute paths: not reproducible
     nb.metadata[METADATA_KEY] = {"chapter": chapter.key, "source_sha256": source_digest(chapter)}

@@ -1,0 +1,72 @@
+"""Chapter kernels talk over Unix-domain sockets, not TCP ports another process can take
+(suspension_lib.reproduction.kernels): the pipeline's (papermill), nbval's under this
+suite's conftest, and a kernel started with the library's settings."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from suspension_lib.reproduction import chapters, kernels, pipeline
+
+pytestmark = pytest.mark.skipif(not kernels.UNIX_SOCKETS, reason="Unix sockets: POSIX only")
+
+#: A cell that prints the connection the kernel it runs in was started with.
+_CONNECTION = (
+    "import json, ipykernel.connect\n"
+    "info = json.loads(ipykernel.connect.get_connection_info())\n"
+    "print(json.dumps({'transport': info['transport'], 'ip': info['ip']}))"
+)
+
+
+def test_a_kernel_with_the_library_settings_uses_unix_sockets_and_leaves_nothing():
+    import nbclient
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(_CONNECTION)])
+    with kernels.kernel_sockets() as next_kernel:
+        settings = next_kernel()
+        folder = Path(settings["ip"]).parent
+        client = nbclient.NotebookClient(
+            nb, kernel_name="python3", timeout=120, config=kernels.kernel_config(settings)
+        )
+        client.execute()
+        seen = json.loads(nb.cells[0].outputs[0]["text"])
+        assert seen == {"transport": "ipc", "ip": settings["ip"]}
+        assert list(folder.iterdir()) == []  # the kernel's socket files went with it
+    assert not folder.exists()
+
+
+def test_nbval_kernels_use_unix_sockets():
+    """The conftest's replacement of nbval's kernel manager (what the book's notebooks run in
+    under ``make test``)."""
+    from nbval.kernel import start_new_kernel
+
+    km, kc = start_new_kernel(kernel_name="python3", stderr=open(os.devnull, "w"))
+    try:
+        assert km.transport == "ipc"
+        assert os.path.isabs(km.ip) and Path(km.ip).parent.name.startswith("suspension-kernels-")
+    finally:
+        kc.stop_channels()
+        km.shutdown_kernel(now=True)
+
+
+def test_a_chapter_run_starts_its_kernel_with_unix_sockets(tmp_path, monkeypatch):
+    """papermill is given the library's kernel settings (its own run is checked by the
+    chapter-run tests); the sockets' folder is gone when the run ends."""
+    import papermill
+
+    seen = {}
+
+    def execute_notebook(source, output, **kwargs):
+        seen.update(kwargs["config"].KernelManager)
+        seen["folder_during_run"] = Path(seen["ip"]).parent.is_dir()
+        nbformat.write(nbformat.read(source, as_version=4), output)
+
+    monkeypatch.setattr(papermill, "execute_notebook", execute_notebook)
+    pipeline.execute_chapter(chapters.get("ch2"), tmp_path / "ch2.ipynb", {})
+    assert seen["transport"] == "ipc" and seen["folder_during_run"]
+    assert not Path(seen["ip"]).parent.exists()
