@@ -136,6 +136,24 @@ def server(_requirements: None) -> str:
         thread.join(timeout=5)
 
 
+def _start_chrome(start, attempts: int = 3):
+    """``start()``, again (up to ``attempts`` times) if chromedriver did not come up.
+
+    Selenium gives chromedriver a port it found free by binding port 0 and releasing it; a
+    process that binds or connects in between (the Dask tests on the other worker) can take
+    it, and chromedriver then exits (or selenium talks to whatever took the port). A new
+    attempt gets a new port (the chapter kernels avoid the race with Unix sockets,
+    suspension_lib.reproduction.kernels; selenium has no such option). A browser that cannot
+    start at all still fails, after the last attempt."""
+    for attempt in range(attempts):
+        try:
+            return start()
+        except Exception:
+            if attempt == attempts - 1:
+                raise
+    raise AssertionError("unreachable")
+
+
 @pytest.fixture(scope="module")
 def driver(_requirements: None, tmp_path_factory: pytest.TempPathFactory):
     from selenium import webdriver
@@ -148,9 +166,10 @@ def driver(_requirements: None, tmp_path_factory: pytest.TempPathFactory):
     profile = tmp_path_factory.mktemp("chromium-profile")
     options.add_argument(f"--user-data-dir={profile}")
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    # An explicit driver path: selenium-manager must not try to download one.
-    service = Service(executable_path=CHROMEDRIVER)
-    drv = webdriver.Chrome(service=service, options=options)
+    drv = _start_chrome(lambda: webdriver.Chrome(
+        # An explicit driver path: selenium-manager must not try to download one.
+        service=Service(executable_path=CHROMEDRIVER), options=options,
+    ))  # fmt: skip
     drv.set_page_load_timeout(PAGE_LOAD_TIMEOUT)
     drv.set_script_timeout(MATHJAX_TIMEOUT)
     try:
@@ -413,3 +432,24 @@ def test_index_and_api_pages(driver, server: str) -> None:
     assert "suspension_lib.params" in body, f"{url}: does not document suspension_lib.params"
     severe = _severe(driver)
     assert not severe, f"{url}: console errors: {severe}"
+
+
+def test_chrome_start_is_attempted_again_then_fails_for_good():
+    calls = []
+
+    def flaky():
+        calls.append(1)
+        if len(calls) < 3:
+            raise RuntimeError("chromedriver exited")
+        return "driver"
+
+    assert _start_chrome(flaky) == "driver" and len(calls) == 3
+
+    def broken():
+        calls.append(1)
+        raise RuntimeError("no browser")
+
+    calls.clear()
+    with pytest.raises(RuntimeError, match="no browser"):
+        _start_chrome(broken)
+    assert len(calls) == 3
