@@ -15,6 +15,7 @@ import json
 from pathlib import Path
 
 import pytest
+from support import small_budgets
 
 from suspension_lib import _resources
 from suspension_lib.cli.main import main
@@ -82,13 +83,7 @@ def _parameters(key: str, sets: dict[str, Path]) -> dict[str, str]:
         "ch4": {
             **both,
             "time_mass_alternative": "",  # a user set's own mass replaces the alternatives
-            "fig41_frequencies_hz": "[0.2, 6.0, 12]",
-            "surface_amplitudes_mm": "[6.35, 25.4, 3]",
-            "surface_frequencies_hz": "[0.2, 6.0, 5]",
-            "velocity_steps_m_per_s": "[1.0, 6.0]",
-            "surface_velocities_m_per_s": "[1.0, 6.0, 3]",
-            "rig_amplitudes_mm": "[12.7]",
-            "displacement_duration_s": "0.5",
+            **small_budgets.CH4,
         },
         "ch5": {**both, "time_mass_alternatives": "['']"},
         "ch6": {

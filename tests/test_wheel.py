@@ -12,6 +12,7 @@ import zipfile
 from pathlib import Path
 
 import pytest
+from support import small_budgets
 
 import suspension_lib
 from suspension_lib._resources import checkout_root
@@ -138,10 +139,11 @@ def test_steady_state_from_outside_the_repository(installed, tmp_path):
 
 def test_run_a_chapter_from_outside_the_repository(installed, tmp_path):
     """A whole chapter from the wheel, with the compiled engine of this checkout
-    (:func:`_seed_cache`)."""
+    (:func:`_seed_cache`), on a small grid (what is checked is that it runs from the wheel)."""
     _seed_cache(installed)
     out = tmp_path / "my-ch4"
-    done = _run(installed, tmp_path, "run", "ch4", "--out", str(out), timeout=900)
+    small = [arg for key, value in small_budgets.CH4.items() for arg in ("-p", key, value)]
+    done = _run(installed, tmp_path, "run", "ch4", *small, "--out", str(out), timeout=900)
     assert done.returncode == 0, done.stderr[-3000:]
     results = json.loads((out / "results.json").read_text())
     assert results["claims"], "the rerun wrote no claims"
