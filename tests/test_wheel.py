@@ -21,14 +21,26 @@ ROOT = checkout_root()
 pytestmark = pytest.mark.skipif(ROOT is None, reason="needs the source checkout to build from")
 
 
+def _source_copy(work: Path) -> Path:
+    """What the wheel is built from: the package and ``pyproject.toml``, copied out of the
+    checkout. Built in place, setuptools would keep its ``build/lib`` in the checkout, and a
+    module deleted since the last build would stay there and go into the next wheel."""
+    src = work / "src"
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    shutil.copytree(ROOT / "suspension_lib", src / "suspension_lib", ignore=ignore)
+    shutil.copy2(ROOT / "pyproject.toml", src / "pyproject.toml")
+    return src
+
+
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory) -> Path:
-    """Build the wheel from the checkout and install it with ``pip --target`` (no deps)."""
+    """Build the wheel from a copy of the checkout's package and install it with
+    ``pip --target`` (no deps)."""
     work = tmp_path_factory.mktemp("wheel")
     dist = work / "dist"
     subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
-         "-w", str(dist), str(ROOT)],
+         "-w", str(dist), str(_source_copy(work))],
         check=True, capture_output=True, text=True,
     )  # fmt: skip
     wheels = list(dist.glob("suspension_lib-*.whl"))
@@ -67,6 +79,14 @@ def test_the_installed_package_is_the_wheel(installed, tmp_path):
     )  # fmt: skip
     assert Path(done.stdout.strip()).is_relative_to(installed)
     assert not Path(done.stdout.strip()).is_relative_to(Path(suspension_lib.__file__).parent)
+
+
+def test_the_wheel_holds_the_modules_of_the_checkout_and_no_others(installed):
+    def modules(root: Path) -> set[str]:
+        found = root.rglob("*.py")
+        return {str(p.relative_to(root)) for p in found if "__pycache__" not in p.parts}
+
+    assert modules(installed / "suspension_lib") == modules(ROOT / "suspension_lib")
 
 
 def test_params_list_from_outside_the_repository(installed, tmp_path):

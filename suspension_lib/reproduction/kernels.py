@@ -5,10 +5,13 @@ on the loopback interface and closing the socket again; the kernel binds them a 
 later, when it has started. A process that binds or connects in between (a Dask cluster
 opening its connections, another kernel being started) can be given one of those ports by
 the operating system, and the kernel then dies with ``ZMQError: Address already in use``,
-which its manager reports as "Kernel died before replying to kernel_info". ``make test``
-runs the Dask sweeps on one worker while the other starts kernels, and one of three runs on
-2026-12-24 lost nbval's ch4 kernel that way, as the Dask tests started their clusters (all
-19 cells of ch4 errored; nbval discards the kernel's own error output). Measured with
+which its manager reports as "Kernel died before replying to kernel_info". Two kernels
+started at the same moment can also be handed the same free port. ``make test`` starts
+kernels on both workers and runs the Dask sweeps beside them. On 2026-12-24, over TCP, two
+of its five runs lost a kernel: nbval's ch4 kernel died as the Dask tests started their
+clusters (all 19 cells errored; nbval discards the kernel's own error output), and ch6's,
+started at the same moment as ch8's, never answered ("Kernel didn't respond in 60 seconds",
+23 errors; the cause of that one is inferred, not seen). Measured with
 ``benchmarks/bench_kernel_start.py``: beside a process that opens loopback listeners and
 connections, 8 of 40 kernel starts died over TCP, none of 40 over Unix sockets, in the same
 run (benchmarks/results/kernel_start.txt).
