@@ -70,3 +70,14 @@ def test_a_chapter_run_starts_its_kernel_with_unix_sockets(tmp_path, monkeypatch
     pipeline.execute_chapter(chapters.get("ch2"), tmp_path / "ch2.ipynb", {})
     assert seen["transport"] == "ipc" and seen["folder_during_run"]
     assert not Path(seen["ip"]).parent.exists()
+
+
+def test_a_temporary_folder_too_deep_for_a_socket_path_keeps_tcp(tmp_path, monkeypatch):
+    import tempfile
+
+    deep = tmp_path / ("d" * 60) / ("e" * 60)
+    deep.mkdir(parents=True)
+    monkeypatch.setattr(tempfile, "tempdir", str(deep))
+    with kernels.kernel_sockets() as next_kernel:
+        assert next_kernel() == {}
+    assert list(deep.iterdir()) == []  # its folder was not left behind

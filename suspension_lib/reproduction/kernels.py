@@ -36,6 +36,9 @@ from typing import Any
 #: Whether kernels are started over Unix-domain sockets here (POSIX), else over TCP.
 UNIX_SOCKETS: bool = os.name == "posix"
 
+#: Longest socket path used, bytes (below the 104 of macOS's ``sun_path``, for its NUL).
+MAX_SOCKET_PATH: int = 100
+
 
 @contextlib.contextmanager
 def kernel_sockets() -> Iterator[Callable[[], dict[str, str]]]:
@@ -46,8 +49,9 @@ def kernel_sockets() -> Iterator[Callable[[], dict[str, str]]]:
     callable
         ``next_kernel() -> dict``: the ``KernelManager`` settings of one more kernel,
         ``{"transport": "ipc", "ip": "<folder>/<n>"}`` (the kernel's sockets are the files
-        ``<folder>/<n>-1`` … ``-5``); ``{}`` where :data:`UNIX_SOCKETS` is false. The folder
-        and anything left in it are removed when the context ends.
+        ``<folder>/<n>-1`` … ``-5``); ``{}`` (TCP) where :data:`UNIX_SOCKETS` is false or
+        the temporary folder is too deep for a socket path (:data:`MAX_SOCKET_PATH`). The
+        folder and anything left in it are removed when the context ends.
 
     Examples
     --------
@@ -63,9 +67,14 @@ def kernel_sockets() -> Iterator[Callable[[], dict[str, str]]]:
     if not UNIX_SOCKETS:
         yield dict
         return
-    # A short absolute path: a Unix socket's path is limited to about 100 bytes, and a
-    # relative one would be resolved against the kernel's working folder, not the client's.
+    # An absolute path (a relative one would be resolved against the kernel's working folder,
+    # not the client's), and a short one: a Unix socket's path is limited to 108 bytes on
+    # Linux, 104 on macOS. Under a temporary folder too deep for that, TCP as before.
     folder = tempfile.mkdtemp(prefix="suspension-kernels-")
+    if len(os.fsencode(os.path.join(folder, "999999-5"))) > MAX_SOCKET_PATH:
+        os.rmdir(folder)
+        yield dict
+        return
     counter = itertools.count()
     try:
         yield lambda: {"transport": "ipc", "ip": os.path.join(folder, str(next(counter)))}
