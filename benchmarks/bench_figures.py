@@ -40,6 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _round_robin import round_robin  # noqa: E402
 
 from suspension_lib.reproduction import chapters  # noqa: E402
+from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets  # noqa: E402
 
 CHAPTERS = ("ch2", "ch4", "ch7")
 PATHS = ("redrawn (before)", "drawn once (ours)")
@@ -101,10 +102,11 @@ def main(argv: list[str] | None = None) -> dict:
         def load(key: str):
             def run() -> dict:
                 out = Path(tmp) / f"out-{key}.ipynb"
-                nb = papermill.execute_notebook(
-                    str(sources[(key, state["path"])]), str(out), kernel_name="python3",
-                    progress_bar=False, cwd=tmp,
-                )  # fmt: skip
+                with kernel_sockets() as next_kernel:  # as the pipeline starts its kernels
+                    nb = papermill.execute_notebook(
+                        str(sources[(key, state["path"])]), str(out), kernel_name="python3",
+                        progress_bar=False, cwd=tmp, config=kernel_config(next_kernel()),
+                    )  # fmt: skip
                 return _outcome(nb)
 
             return run
