@@ -45,7 +45,8 @@ def test_nbval_kernels_use_unix_sockets():
     under ``make test``)."""
     from nbval.kernel import start_new_kernel
 
-    km, kc = start_new_kernel(kernel_name="python3", stderr=open(os.devnull, "w"))
+    with open(os.devnull, "w") as devnull:
+        km, kc = start_new_kernel(kernel_name="python3", stderr=devnull)
     try:
         assert km.transport == "ipc"
         assert os.path.isabs(km.ip) and Path(km.ip).parent.name.startswith("suspension-kernels-")
