@@ -60,7 +60,10 @@ def problems() -> dict[str, design.DesignProblem]:
     """The chapter's three physical problems (as chapter 8 builds them)."""
     tset = params.load("optt").with_alternative("mass_kg", "text")
     return {
-        "frequency": chapter6_problem(params.load("optf").system, "frequency", model="physical"),
+        # U_f with the accelerated steady states, as chapter 8 (accelerate_physical_uf)
+        "frequency": chapter6_problem(
+            params.load("optf").system, "frequency", model="physical", accelerate=True
+        ),
         "time": chapter6_problem(tset.system, "time", model="physical"),
         "stochastic": stochastic_problem.StochasticProblem(
             params.load("stochastic").system,
