@@ -8,11 +8,12 @@ Usage::
 Times ``suspension optimize frequency optf --model physical`` as the command runs it (its
 default ``--vars``, Hooke-Jeeves + random search from all factors 1.0, seed 0, a total budget
 of ``--max-nfev`` evaluations, sequential polling), round-robin, ``--repeats`` runs each after a
-warm-up, with the thesis's period-by-period settling (``listing``, the baseline; chapter 8 of
-the book uses it) and with the accelerated steady states (``accelerated``, the command's
-default since issue #15). It prints the medians, their ratio, both optima (the accelerated one
-also re-evaluated with the baseline's settling, so that both are judged by the same numerics)
-and the periods per steady-state case of the first run of each (as ``bench_optimize.py``).
+warm-up, with the thesis's period-by-period settling (``listing``, the baseline) and with the
+accelerated steady states (``accelerated``, the command's default since issue #15, and chapter
+8's since its parameter ``accelerate_physical_uf``). It prints the medians, their ratio, both
+optima (the accelerated one also re-evaluated with the baseline's settling, so that both are
+judged by the same numerics) and the periods per steady-state case of the first run of each
+(as ``bench_optimize.py``).
 """
 
 from __future__ import annotations

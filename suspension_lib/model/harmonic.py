@@ -23,7 +23,8 @@ Numerical options (keyword arguments ``**numerics`` of the functions below; defa
     Bounds on the number of periods integrated; a case that reaches ``max_periods`` reports
     ``converged = False``.
 ``accelerate``
-    Opt-in (default ``False``, the thesis's period-by-period settling, which the book uses):
+    Opt-in (default ``False``, the thesis's period-by-period settling, which the thesis's
+    chapters of the book use; chapter 8 takes the acceleration for the physical model's U_f):
     where a case settles slowly, jump to the fixed point of the period map extrapolated
     from the last four period starts (a secant/minimal-polynomial step on the Poincaré map,
     exact for a linear system; :func:`suspension_lib.model._engine._period_map_fixed_point`),
