@@ -32,17 +32,19 @@ collect_ignore = [
 
 
 def pytest_configure(config):
-    """nbval's kernels over Unix-domain sockets (:mod:`suspension_lib.reproduction.kernels`).
+    """nbval's kernels as the pipeline's (:mod:`suspension_lib.reproduction.kernels`): over
+    Unix-domain sockets, and exiting without the collector's traversal (``FAST_EXIT_ARGUMENT``).
 
     nbval builds each kernel's ``KernelManager`` itself, with no configuration to pass, so
     the name its ``start_new_kernel`` looks up is replaced, for this process, by one that
-    adds the socket settings of one more kernel. The sockets' folder goes at the end.
+    adds the socket settings of one more kernel and the argument to its start. The sockets'
+    folder goes at the end.
     """
     try:
         import nbval.kernel
     except ImportError:
         return
-    from suspension_lib.reproduction.kernels import kernel_sockets
+    from suspension_lib.reproduction.kernels import FAST_EXIT_ARGUMENT, kernel_sockets
 
     stack = contextlib.ExitStack()
     next_kernel = stack.enter_context(kernel_sockets())
@@ -50,7 +52,15 @@ def pytest_configure(config):
     manager = nbval.kernel.KernelManager
 
     def kernel_manager(**kwargs):
-        return manager(**next_kernel(), **kwargs)
+        km = manager(**next_kernel(), **kwargs)
+        start = km.start_kernel
+
+        def start_kernel(**kw):
+            kw["extra_arguments"] = [*kw.get("extra_arguments", []), FAST_EXIT_ARGUMENT]
+            return start(**kw)
+
+        km.start_kernel = start_kernel
+        return km
 
     nbval.kernel.KernelManager = kernel_manager
     config.add_cleanup(lambda: setattr(nbval.kernel, "KernelManager", manager))

@@ -1,6 +1,7 @@
-"""Chapter kernels talk over Unix-domain sockets, not TCP ports another process can take
-(suspension_lib.reproduction.kernels): the pipeline's (papermill), nbval's under this
-suite's conftest, and a kernel started with the library's settings."""
+"""Chapter kernels talk over Unix-domain sockets, not TCP ports another process can take, and
+exit without the garbage collector's traversal (suspension_lib.reproduction.kernels): the
+pipeline's (papermill), nbval's under this suite's conftest, and a kernel started with the
+library's settings."""
 
 from __future__ import annotations
 
@@ -82,3 +83,52 @@ def test_a_temporary_folder_too_deep_for_a_socket_path_keeps_tcp(tmp_path, monke
     with kernels.kernel_sockets() as next_kernel:
         assert next_kernel() == {}
     assert list(deep.iterdir()) == []  # its folder was not left behind
+
+
+#: A cell leaving garbage for the interpreter's exit: a reference cycle, kept alive by the
+#: kernel's namespace until the shutdown clears it, whose finalizer writes a file. Only the
+#: cyclic collector could call it.
+_CYCLE = (
+    "class Cycle:\n"
+    "    def __del__(self):\n"
+    "        open({marker!r}, 'w').close()\n"
+    "cycle = Cycle()\n"
+    "cycle.me = cycle"
+)
+
+
+def _run_and_shut_down(tmp_path, extra_arguments: list[str]) -> bool:
+    """Run :data:`_CYCLE` in a kernel, shut it down as papermill does (gracefully); whether
+    the collector reached the cycle on the way out."""
+    import nbclient
+
+    tmp_path.mkdir()
+    marker = tmp_path / "collected"
+    nb = nbformat.v4.new_notebook(
+        cells=[nbformat.v4.new_code_cell(_CYCLE.format(marker=str(marker)))]
+    )
+    with kernels.kernel_sockets() as next_kernel:
+        config = kernels.kernel_config(next_kernel())
+        config.NotebookClient.extra_arguments = extra_arguments
+        nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, config=config).execute()
+    return marker.exists()
+
+
+def test_chapter_kernels_exit_without_the_collectors_traversal(tmp_path):
+    """The library's kernel argument (``kernels.FAST_EXIT_ARGUMENT``) leaves the objects alive
+    at exit to the operating system; without it, Python's shutdown collects the cycle (the
+    control: the test can tell the two apart)."""
+    assert kernels.FAST_EXIT_ARGUMENT in kernels.kernel_config().NotebookClient.extra_arguments
+    assert not _run_and_shut_down(tmp_path / "fast", [kernels.FAST_EXIT_ARGUMENT])
+    assert _run_and_shut_down(tmp_path / "plain", [])
+
+
+def test_nbval_kernels_get_the_fast_exit_argument(monkeypatch):
+    """The conftest's nbval kernel manager adds the argument to the kernel's start."""
+    from jupyter_client.manager import KernelManager as Plain
+    from nbval.kernel import KernelManager
+
+    seen = {}
+    monkeypatch.setattr(Plain, "start_kernel", lambda self, **kw: seen.update(kw))
+    KernelManager(kernel_name="python3").start_kernel(cwd=".")
+    assert kernels.FAST_EXIT_ARGUMENT in seen["extra_arguments"]

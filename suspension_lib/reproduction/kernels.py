@@ -39,6 +39,18 @@ UNIX_SOCKETS: bool = os.name == "posix"
 #: Longest socket path used, bytes (below the 104 of macOS's ``sun_path``, for its NUL).
 MAX_SOCKET_PATH: int = 100
 
+#: Kernel argument: when the kernel exits, freeze the objects still alive out of the cyclic
+#: garbage collector (:func:`gc.freeze`, registered with :mod:`atexit` as the kernel starts,
+#: as the ``suspension`` command does before it exits: ``cli.main.console_main``). Python's
+#: collections during interpreter shutdown traverse every object of numba, pandas and
+#: matplotlib a chapter has loaded: about 1.2 s of the kernel's CPU after chapter 2, against
+#: 0.1 s with the freeze (2026-12-24, four shutdowns each). Nothing a chapter does depends on
+#: them: its files are closed by then, and ``atexit`` handlers and ``weakref.finalize``
+#: callbacks still run; only garbage in reference cycles is left to the operating system.
+FAST_EXIT_ARGUMENT: str = (
+    "--IPKernelApp.exec_lines=__import__('atexit').register(__import__('gc').freeze);"
+)
+
 
 @contextlib.contextmanager
 def kernel_sockets() -> Iterator[Callable[[], dict[str, str]]]:
@@ -100,7 +112,7 @@ def kernel_config(sockets: dict[str, str] | None = None) -> Any:
         critical messages (when papermill tears a kernel down after a failed cell, ipykernel
         may log "KeyboardInterrupt caught in kernel" on the inherited stderr, which would
         break the one-line error of ``suspension run``; a cell's error is in the notebook's
-        outputs, not in that log).
+        outputs, not in that log), and :data:`FAST_EXIT_ARGUMENT`.
 
     Examples
     --------
@@ -114,6 +126,8 @@ def kernel_config(sockets: dict[str, str] | None = None) -> Any:
     return Config(
         {
             "KernelManager": {"transport_encryption": "auto", **(sockets or {})},
-            "NotebookClient": {"extra_arguments": ["--IPKernelApp.log_level=CRITICAL"]},
+            "NotebookClient": {
+                "extra_arguments": ["--IPKernelApp.log_level=CRITICAL", FAST_EXIT_ARGUMENT]
+            },
         }
     )
