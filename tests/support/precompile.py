@@ -13,6 +13,7 @@ chapters make.
 
 from __future__ import annotations
 
+import gc
 import sys
 
 import numpy as np
@@ -95,4 +96,6 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main(sys.argv[1:]))
+    status = main(sys.argv[1:])
+    gc.freeze()  # no collection over the compiler's objects at exit (as the CLI's console_main)
+    raise SystemExit(status)
