@@ -19,6 +19,7 @@ and writes chapter results there (never into ``book/``).
 from __future__ import annotations
 
 import contextlib
+import gc
 import sys
 from pathlib import Path
 
@@ -29,6 +30,16 @@ collect_ignore = [
     "suspension_lib/data",
     "suspension_lib/cli/__main__.py",
 ]
+
+
+def pytest_unconfigure(config):
+    """Freeze the objects still alive out of the cyclic collector before this test process
+    (the controller or an xdist worker) exits, as the ``suspension`` command and the chapter
+    kernels do (:data:`suspension_lib.reproduction.kernels.FAST_EXIT_ARGUMENT`): the
+    collections of the interpreter's shutdown would traverse everything the tests loaded,
+    for nothing (0.5-1 s a process, two runs each). Cleanups registered with the config
+    still run."""
+    gc.freeze()
 
 
 def pytest_configure(config):
