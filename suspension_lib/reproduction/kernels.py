@@ -1,4 +1,6 @@
-"""How the chapter notebooks' Jupyter kernels are started: over Unix-domain sockets.
+"""How the chapter notebooks' Jupyter kernels are started: over Unix-domain sockets, and
+with an argument that spares them the garbage collector's traversal at exit
+(:data:`FAST_EXIT_ARGUMENT`).
 
 Over TCP (Jupyter's default), jupyter_client picks a kernel's five ports by binding port 0
 on the loopback interface and closing the socket again; the kernel binds them a moment
