@@ -34,28 +34,28 @@ collect_ignore = [
 
 def pytest_unconfigure(config):
     """Freeze the objects still alive out of the cyclic collector before this test process
-    (the controller or an xdist worker) exits, as the ``suspension`` command and the chapter
-    kernels do (:data:`suspension_lib.reproduction.kernels.FAST_EXIT_ARGUMENT`): the
-    collections of the interpreter's shutdown would traverse everything the tests loaded,
-    for nothing (0.5-1 s a process, two runs each). Cleanups registered with the config
-    still run."""
+    (the controller or an xdist worker) exits, as the ``suspension`` command does
+    (``cli.main.console_main``): the collections of the interpreter's shutdown would traverse
+    everything the tests loaded, for nothing (0.5-1 s a process, two runs each). Cleanups
+    registered with the config still run."""
     gc.freeze()
 
 
 def pytest_configure(config):
-    """nbval's kernels as the pipeline's (:mod:`suspension_lib.reproduction.kernels`): over
-    Unix-domain sockets, and exiting without the collector's traversal (``FAST_EXIT_ARGUMENT``).
+    """nbval's kernels over Unix-domain sockets, as the pipeline's
+    (:mod:`suspension_lib.reproduction.kernels`). nbval already stops them as the pipeline
+    does (killed once the notebook has run: ``RunningKernel.stop`` calls
+    ``shutdown_kernel(now=True)``).
 
     nbval builds each kernel's ``KernelManager`` itself, with no configuration to pass, so
     the name its ``start_new_kernel`` looks up is replaced, for this process, by one that
-    adds the socket settings of one more kernel and the argument to its start. The sockets'
-    folder goes at the end.
+    adds the socket settings of one more kernel. The sockets' folder goes at the end.
     """
     try:
         import nbval.kernel
     except ImportError:
         return
-    from suspension_lib.reproduction.kernels import FAST_EXIT_ARGUMENT, kernel_sockets
+    from suspension_lib.reproduction.kernels import kernel_sockets
 
     stack = contextlib.ExitStack()
     next_kernel = stack.enter_context(kernel_sockets())
@@ -63,15 +63,7 @@ def pytest_configure(config):
     manager = nbval.kernel.KernelManager
 
     def kernel_manager(**kwargs):
-        km = manager(**next_kernel(), **kwargs)
-        start = km.start_kernel
-
-        def start_kernel(**kw):
-            kw["extra_arguments"] = [*kw.get("extra_arguments", []), FAST_EXIT_ARGUMENT]
-            return start(**kw)
-
-        km.start_kernel = start_kernel
-        return km
+        return manager(**next_kernel(), **kwargs)
 
     nbval.kernel.KernelManager = kernel_manager
     config.add_cleanup(lambda: setattr(nbval.kernel, "KernelManager", manager))

@@ -1,19 +1,21 @@
-"""Benchmark of a chapter kernel's exit: with and without the library's fast-exit argument.
+"""Benchmark of a chapter kernel's end: killed (the pipeline's way) against a graceful shutdown.
 
 A Jupyter kernel that has run a chapter holds numba's, pandas' and matplotlib's objects;
-when it shuts down, Python's collections during interpreter shutdown traverse all of them.
-:data:`suspension_lib.reproduction.kernels.FAST_EXIT_ARGUMENT` has the kernel freeze them out
-of the collector (:func:`gc.freeze`, registered with :mod:`atexit`) instead. Both paths run
-the chapter 2 notebook (the book's parameters) in a fresh kernel started as the pipeline
-starts its kernels (:func:`~suspension_lib.reproduction.kernels.kernel_config`, the argument
-removed for the baseline), alternating (a warm-up run of each first), and measure, from
-the moment the last cell has run: the wall time of the graceful shutdown nbclient makes, and
-the kernel's CPU time spent in it (its CPU at the end, from the parent's ``RUSAGE_CHILDREN``,
-minus its CPU before the shutdown, from ``psutil``). Prints the medians and their ratio.
+when it shuts down gracefully (nbclient's default), Python's collections during interpreter
+shutdown traverse all of them, and ipykernel 7.4's shutdown can hang until jupyter_client
+sends SIGTERM. The pipeline kills its kernels once the notebook has run
+(:data:`suspension_lib.reproduction.kernels.SHUTDOWN`). Both paths run the chapter 2
+notebook (the book's parameters) in a fresh kernel started as the pipeline starts its
+kernels (:func:`~suspension_lib.reproduction.kernels.kernel_config`, its ``shutdown_kernel``
+set to ``"graceful"`` for the baseline), alternating (a warm-up run of each first), and
+measure, from the moment the last cell has run: the wall time until nbclient has stopped the
+kernel, and the kernel's CPU time spent in it (its CPU at the end, from the parent's
+``RUSAGE_CHILDREN``, minus its CPU before the shutdown, from ``psutil``). Prints the medians,
+their ratio, and how many shutdowns took over 2 s (a hang).
 
 Usage::
 
-    python benchmarks/bench_kernel_exit.py [--repeats 5] [--json PATH]
+    python benchmarks/bench_kernel_exit.py [--repeats 9] [--json PATH]
 """
 
 from __future__ import annotations
@@ -30,9 +32,12 @@ import psutil
 from nbclient import NotebookClient
 
 from suspension_lib.reproduction import chapters
-from suspension_lib.reproduction.kernels import FAST_EXIT_ARGUMENT, kernel_config, kernel_sockets
+from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets
 
-PATHS = ("plain exit (before)", "fast exit (ours)")
+PATHS = ("graceful (before)", "killed (ours)")
+
+#: A shutdown longer than this, seconds, is counted as a hang (a normal one takes < 0.5 s).
+HANG_S = 2.0
 
 
 def _children_cpu() -> float:
@@ -40,16 +45,14 @@ def _children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def run_once(fast: bool) -> dict[str, float]:
+def run_once(killed: bool) -> dict[str, float]:
     """Run chapter 2 in a fresh kernel; the shutdown's wall time and the kernel's CPU in it."""
     chapter = chapters.get("ch2")
     nb = nbformat.read(chapter.source, as_version=4)
     with kernel_sockets() as next_kernel:
         config = kernel_config(next_kernel())
-        args = list(config.NotebookClient.extra_arguments)
-        config.NotebookClient.extra_arguments = (
-            args if fast else [a for a in args if a != FAST_EXIT_ARGUMENT]
-        )
+        if not killed:
+            config.NotebookClient.shutdown_kernel = "graceful"
         client = NotebookClient(
             nb,
             kernel_name="python3",
@@ -70,7 +73,7 @@ def run_once(fast: bool) -> dict[str, float]:
 
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=9)
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     for path in PATHS:  # warm-up: the numba cache and the files read, for both
@@ -85,17 +88,19 @@ def main(argv: list[str] | None = None) -> dict:
         wall = [r["shutdown_wall_s"] for r in runs[path]]
         out["paths"][path] = {"cpu_s": cpu, "wall_s": wall,
                               "cpu_median_s": statistics.median(cpu),
-                              "wall_median_s": statistics.median(wall)}  # fmt: skip
+                              "wall_median_s": statistics.median(wall),
+                              "hangs": sum(w > HANG_S for w in wall)}  # fmt: skip
     base, ours = (out["paths"][p] for p in PATHS)
     for path in PATHS:
         r = out["paths"][path]
         print(f"{path:>20}: kernel CPU in the shutdown {r['cpu_median_s']:.3f} s, "
-              f"shutdown wall {r['wall_median_s']:.3f} s "
-              f"(CPU runs {', '.join(f'{c:.2f}' for c in r['cpu_s'])})")  # fmt: skip
-    out["cpu_ratio"] = ours["cpu_median_s"] / base["cpu_median_s"]
-    print(f"chapter 2, medians of {args.repeats}, alternated: kernel CPU in the shutdown "
-          f"{base['cpu_median_s']:.3f} s -> {ours['cpu_median_s']:.3f} s "
-          f"(ratio {out['cpu_ratio']:.3f})")  # fmt: skip
+              f"shutdown wall {r['wall_median_s']:.3f} s, {r['hangs']} over {HANG_S:g} s "
+              f"(wall runs {', '.join(f'{w:.2f}' for w in r['wall_s'])})")  # fmt: skip
+    out["wall_ratio"] = ours["wall_median_s"] / base["wall_median_s"]
+    print(f"chapter 2, medians of {args.repeats}, alternated: shutdown wall "
+          f"{base['wall_median_s']:.3f} s -> {ours['wall_median_s']:.3f} s "
+          f"(ratio {out['wall_ratio']:.3f}); kernel CPU in it "
+          f"{base['cpu_median_s']:.3f} s -> {ours['cpu_median_s']:.3f} s")  # fmt: skip
     if args.json:
         args.json.write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
     return out

@@ -85,50 +85,35 @@ def test_a_temporary_folder_too_deep_for_a_socket_path_keeps_tcp(tmp_path, monke
     assert list(deep.iterdir()) == []  # its folder was not left behind
 
 
-#: A cell leaving garbage for the interpreter's exit: a reference cycle, kept alive by the
-#: kernel's namespace until the shutdown clears it, whose finalizer writes a file. Only the
-#: cyclic collector could call it.
-_CYCLE = (
-    "class Cycle:\n"
-    "    def __del__(self):\n"
-    "        open({marker!r}, 'w').close()\n"
-    "cycle = Cycle()\n"
-    "cycle.me = cycle"
-)
+#: A cell that registers an exit handler writing a file: it runs only if the kernel's
+#: interpreter exits normally (a graceful shutdown), not if the kernel is killed.
+_AT_EXIT = "import atexit\natexit.register(lambda: open({marker!r}, 'w').close())"
 
 
-def _run_and_shut_down(tmp_path, extra_arguments: list[str]) -> bool:
-    """Run :data:`_CYCLE` in a kernel, shut it down as papermill does (gracefully); whether
-    the collector reached the cycle on the way out."""
+def _run_and_stop(tmp_path, shutdown: str | None) -> bool:
+    """Run :data:`_AT_EXIT` in a kernel configured as the pipeline's (``shutdown``, if given,
+    replacing its way of stopping the kernel); whether the kernel's exit handlers ran."""
     import nbclient
 
     tmp_path.mkdir()
-    marker = tmp_path / "collected"
+    marker = tmp_path / "exited"
     nb = nbformat.v4.new_notebook(
-        cells=[nbformat.v4.new_code_cell(_CYCLE.format(marker=str(marker)))]
+        cells=[nbformat.v4.new_code_cell(_AT_EXIT.format(marker=str(marker)))]
     )
     with kernels.kernel_sockets() as next_kernel:
         config = kernels.kernel_config(next_kernel())
-        config.NotebookClient.extra_arguments = extra_arguments
+        if shutdown is not None:
+            config.NotebookClient.shutdown_kernel = shutdown
+        # execute() returns when the kernel's process has ended (killed, or exited: nbclient
+        # waits for a graceful exit), so the file is there by then or never.
         nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, config=config).execute()
     return marker.exists()
 
 
-def test_chapter_kernels_exit_without_the_collectors_traversal(tmp_path):
-    """The library's kernel argument (``kernels.FAST_EXIT_ARGUMENT``) leaves the objects alive
-    at exit to the operating system; without it, Python's shutdown collects the cycle (the
-    control: the test can tell the two apart)."""
-    assert kernels.FAST_EXIT_ARGUMENT in kernels.kernel_config().NotebookClient.extra_arguments
-    assert not _run_and_shut_down(tmp_path / "fast", [kernels.FAST_EXIT_ARGUMENT])
-    assert _run_and_shut_down(tmp_path / "plain", [])
-
-
-def test_nbval_kernels_get_the_fast_exit_argument(monkeypatch):
-    """The conftest's nbval kernel manager adds the argument to the kernel's start."""
-    from jupyter_client.manager import KernelManager as Plain
-    from nbval.kernel import KernelManager
-
-    seen = {}
-    monkeypatch.setattr(Plain, "start_kernel", lambda self, **kw: seen.update(kw))
-    KernelManager(kernel_name="python3").start_kernel(cwd=".")
-    assert kernels.FAST_EXIT_ARGUMENT in seen["extra_arguments"]
+def test_chapter_kernels_are_stopped_without_their_exit(tmp_path):
+    """The pipeline's kernels are killed once their notebook has run (``kernels.SHUTDOWN``):
+    their exit handlers do not run; with nbclient's graceful default they do (the control:
+    the test can tell the two apart)."""
+    assert kernels.kernel_config().NotebookClient.shutdown_kernel == kernels.SHUTDOWN
+    assert not _run_and_stop(tmp_path / "ours", None)
+    assert _run_and_stop(tmp_path / "graceful", "graceful")

@@ -1,6 +1,5 @@
-"""How the chapter notebooks' Jupyter kernels are started: over Unix-domain sockets, and
-with an argument that spares them the garbage collector's traversal at exit
-(:data:`FAST_EXIT_ARGUMENT`).
+"""How the chapter notebooks' Jupyter kernels are started and stopped: over Unix-domain
+sockets, and stopped at once when their last cell has run (:data:`SHUTDOWN`).
 
 Over TCP (Jupyter's default), jupyter_client picks a kernel's five ports by binding port 0
 on the loopback interface and closing the socket again; the kernel binds them a moment
@@ -41,17 +40,19 @@ UNIX_SOCKETS: bool = os.name == "posix"
 #: Longest socket path used, bytes (below the 104 of macOS's ``sun_path``, for its NUL).
 MAX_SOCKET_PATH: int = 100
 
-#: Kernel argument: when the kernel exits, freeze the objects still alive out of the cyclic
-#: garbage collector (:func:`gc.freeze`, registered with :mod:`atexit` as the kernel starts,
-#: as the ``suspension`` command does before it exits: ``cli.main.console_main``). Python's
-#: collections during interpreter shutdown traverse every object of numba, pandas and
-#: matplotlib a chapter has loaded: about 1.2 s of the kernel's CPU after chapter 2, against
-#: 0.1 s with the freeze (2026-12-24, four shutdowns each). Nothing a chapter does depends on
-#: them: its files are closed by then, and ``atexit`` handlers and ``weakref.finalize``
-#: callbacks still run; only garbage in reference cycles is left to the operating system.
-FAST_EXIT_ARGUMENT: str = (
-    "--IPKernelApp.exec_lines=__import__('atexit').register(__import__('gc').freeze);"
-)
+#: How nbclient (and so papermill) stops a kernel once its notebook has run: ``"immediate"``,
+#: killed, not asked to shut down. By then every cell's outputs are in the notebook (nbclient
+#: waits for each cell's idle status), and a chapter writes its files in its cells, so there
+#: is nothing for the kernel's exit to do that a reader could miss. The graceful default
+#: (nbclient's ``"graceful"``: a shutdown request, then waiting for the process) costs the
+#: interpreter's shutdown, whose collections traverse every object of numba, pandas and
+#: matplotlib a chapter has loaded (about 1 s of the kernel's CPU after chapter 2,
+#: ``benchmarks/bench_kernel_exit.py``), and in ipykernel 7.4 it can hang: the control thread,
+#: flushing stdout after the shutdown reply, waits on the IOPub thread the main thread has
+#: just stopped, the main thread waits for it, and jupyter_client sends SIGTERM after 2.5 s
+#: (seen in 1 of 30 to 2 of 16 shutdowns here, 2026-12-24). nbval stops its kernels the same
+#: way (``shutdown_kernel(now=True)``), and the kill reaches the kernel's process group.
+SHUTDOWN: str = "immediate"
 
 
 @contextlib.contextmanager
@@ -114,7 +115,7 @@ def kernel_config(sockets: dict[str, str] | None = None) -> Any:
         critical messages (when papermill tears a kernel down after a failed cell, ipykernel
         may log "KeyboardInterrupt caught in kernel" on the inherited stderr, which would
         break the one-line error of ``suspension run``; a cell's error is in the notebook's
-        outputs, not in that log), and :data:`FAST_EXIT_ARGUMENT`.
+        outputs, not in that log), and the kernel stopped as :data:`SHUTDOWN` says.
 
     Examples
     --------
@@ -122,6 +123,8 @@ def kernel_config(sockets: dict[str, str] | None = None) -> Any:
     >>> config = kernel_config({"transport": "ipc", "ip": "/tmp/k/0"})
     >>> config.KernelManager.transport, config.KernelManager.transport_encryption
     ('ipc', 'auto')
+    >>> config.NotebookClient.shutdown_kernel
+    'immediate'
     """
     from traitlets.config import Config
 
@@ -129,7 +132,8 @@ def kernel_config(sockets: dict[str, str] | None = None) -> Any:
         {
             "KernelManager": {"transport_encryption": "auto", **(sockets or {})},
             "NotebookClient": {
-                "extra_arguments": ["--IPKernelApp.log_level=CRITICAL", FAST_EXIT_ARGUMENT]
+                "extra_arguments": ["--IPKernelApp.log_level=CRITICAL"],
+                "shutdown_kernel": SHUTDOWN,
             },
         }
     )
