@@ -35,6 +35,8 @@ sphinx:
   local_extensions:
     # Sphinx 7.4 emits some inline scripts twice (console SyntaxError); see the module.
     sphinx_js_dedupe: book/_ext
+    # Sphinx 7.4 copies every document's whole contents for each page's sidebar; see the module.
+    sphinx_toctree_titles: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon

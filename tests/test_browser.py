@@ -8,8 +8,8 @@ and load nothing from another origin (the book must work offline).
 The module builds the HTML itself first, from the committed notebooks (``jupyter-book build
 -W``, as ``make html`` does, but without rewriting ``book/scorecard.md``: test_book checks the
 committed page against the results). ``make test`` therefore does not build the book before
-pytest: the build (37 s from nothing, a few seconds when only some pages changed) runs on one
-worker while the other runs other tests, instead of in front of the whole suite. A failing
+pytest: the build (about 32 s from nothing, 42 s before book/_ext/sphinx_toctree_titles.py;
+a few seconds when only some pages changed) runs on one worker while the other runs other tests, instead of in front of the whole suite. A failing
 build fails :func:`test_the_book_builds_with_warnings_as_errors`, browser or not.
 
 Without the browser the page tests are skipped, except under CI (the environment variable CI
@@ -102,6 +102,61 @@ def test_the_book_builds_with_warnings_as_errors(built_book: Path) -> None:
     assert (built_book / "index.html").is_file()
     for page in chapter_pages():
         assert (built_book / f"{page}.html").is_file(), f"{page} was not built"
+
+
+def test_the_sidebar_shortcut_changes_no_toctree(built_book: Path) -> None:
+    """book/_ext/sphinx_toctree_titles.py: on the built book's environment, the sidebar's
+    toctree (the theme's call: titles only, maxdepth 1, not collapsed, hidden included) of
+    every page, and of a source page of viewcode, is the same node for node with the
+    shortcut and with Sphinx's own code; and the shortcut does engage for the API page."""
+    import pickle
+    import sys
+
+    from sphinx import addnodes
+    from sphinx.environment.adapters import toctree
+    from sphinx.util.tags import Tags
+
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    try:
+        import sphinx_toctree_titles as shortcut
+    finally:
+        sys.path.pop(0)
+    doctrees = ROOT / "_build" / ".doctrees"
+    env = pickle.loads((doctrees / "environment.pickle").read_bytes())
+    root = pickle.loads((doctrees / f"{env.config.root_doc}.doctree").read_bytes())
+
+    class Builder:  # what _resolve_toctree asks of the HTML builder
+        tags = Tags()
+
+        def get_relative_uri(self, source: str, target: str) -> str:
+            return f"{source} -> {target}"
+
+    def sidebars() -> dict[str, list[str]]:
+        pages = [*sorted(env.all_docs), "_modules/suspension_lib/model/_engine"]
+        return {
+            page: [
+                toctree._resolve_toctree(
+                    env, page, Builder(), node, prune=True, maxdepth=1, titles_only=True,
+                    collapse=False, includehidden=True,
+                ).pformat()
+                for node in root.findall(addnodes.toctree)
+            ]
+            for page in pages
+        }  # fmt: skip
+
+    shortcut.uninstall()
+    try:
+        sphinx_own = sidebars()
+        assert shortcut.install()
+        ours = sidebars()
+    finally:
+        shortcut.uninstall()
+    assert ours == sphinx_own
+    assert len(sphinx_own) >= 10 and all(sphinx_own.values())
+    api = env.tocs["book/api"]
+    light = shortcut.titles_and_subtrees(api)
+    assert light is not None
+    assert sum(1 for _ in light.findall()) * 20 < sum(1 for _ in api.findall())
 
 
 @pytest.fixture(scope="module")
