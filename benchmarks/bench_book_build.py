@@ -79,8 +79,7 @@ def main(argv: list[str] | None = None) -> dict:
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         copies = {
-            path: make_copy(Path(tmp) / f"copy{i}", shortcut=i == 1)
-            for i, path in enumerate(PATHS)
+            path: make_copy(Path(tmp) / f"copy{i}", shortcut=i == 1) for i, path in enumerate(PATHS)
         }
         for path in PATHS:  # warm-up
             build(copies[path])

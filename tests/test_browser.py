@@ -9,7 +9,8 @@ The module builds the HTML itself first, from the committed notebooks (``jupyter
 -W``, as ``make html`` does, but without rewriting ``book/scorecard.md``: test_book checks the
 committed page against the results). ``make test`` therefore does not build the book before
 pytest: the build (about 32 s from nothing, 42 s before book/_ext/sphinx_toctree_titles.py;
-a few seconds when only some pages changed) runs on one worker while the other runs other tests, instead of in front of the whole suite. A failing
+a few seconds when only some pages changed) runs on one worker while the other runs other
+tests, instead of in front of the whole suite. A failing
 build fails :func:`test_the_book_builds_with_warnings_as_errors`, browser or not.
 
 Without the browser the page tests are skipped, except under CI (the environment variable CI
