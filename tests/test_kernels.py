@@ -1,7 +1,7 @@
 """Chapter kernels talk over Unix-domain sockets, not TCP ports another process can take, and
-exit without the garbage collector's traversal (suspension_lib.reproduction.kernels): the
-pipeline's (papermill), nbval's under this suite's conftest, and a kernel started with the
-library's settings."""
+are killed once their notebook has run (suspension_lib.reproduction.kernels): the pipeline's
+(papermill), nbval's under this suite's conftest, and a kernel started with the library's
+settings."""
 
 from __future__ import annotations
 
