@@ -69,8 +69,19 @@ the same body). ``bool(True)`` and ``np.int64(MODE_THESIS)`` are typed ``bool`` 
 ``int64``; the arithmetic is the same (the results are bit-identical). From an empty cache
 on 2 cores this took the two precompile processes of ``make test`` from 84–87 s and 62 s to
 51–64 s and 41–48 s (two runs each); ``tests/test_engine_cache.py`` checks the call sites.
-One literal is kept, where the specialization is worth its compilation: the ``False`` that
-:func:`harmonic_grid` passes for ``record``.
+One literal is kept, where the specialization is worth its compilation: the stick model that
+:func:`harmonic_grid` passes to its lanes (:func:`_harmonic_lanes`, one compiled copy per
+model, whose inlined force kernel then has no branch for the other model).
+
+Lanes
+-----
+:func:`harmonic_grid` advances :data:`LANES` cases of a thread together, one step each per
+round, with the stages of their RK4 steps interleaved: one case's step is a chain of
+dependent operations, and two chains keep the processor busier than one. A step with an event
+is taken again, alone, by :func:`_advance`; the period bookkeeping is the one of
+:func:`harmonic_case` (:func:`_period_begin`, :func:`_period_end`, :func:`_harmonic_result`).
+Each case's result is the one :func:`harmonic_case` computes alone, to the bit
+(``tests/test_engine_lanes.py``).
 """
 
 from __future__ import annotations
@@ -215,15 +226,38 @@ def _accel(p, mode, s, stop, z, zd, ydd, yd):
     return _accel_inline(p, mode, s, stop, z, zd, ydd, yd)
 
 
+@njit(inline=INLINE)
+def _rk4_stage_point(st, z, zd, h, kz, kv, sz, sv):
+    """Where stage ``st`` (0-3) of a classical RK4 step of length h evaluates the force.
+
+    ``kz, kv`` are the previous stage's slopes, ``sz, sv`` the weighted sums of the stages
+    so far (1, 2, 2 ...); the last "stage" is the step's end, ``z + h/6 Σ``. Returns
+    ``(z, ż)`` at the stage, the stage's base-motion sample being the step's middle for
+    stages 0-1 and its end for stages 2-3.
+    """
+    if st < 3:
+        c = 0.5 * h if st < 2 else h
+        return z + c * kz, zd + c * kv
+    return z + h / 6.0 * sz, zd + h / 6.0 * sv
+
+
+@njit(inline=INLINE)
+def _rk4_stage_accumulate(st, vv, acc, kz, kv, sz, sv):
+    """The slopes and weighted sums after stage ``st`` (0-2) evaluated ``(ż, z̈) = (vv, acc)``."""
+    w = 2.0 if st < 2 else 1.0
+    return vv, acc, sz + w * vv, sv + w * acc
+
+
 @njit
 def _rk4_reach(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
     """One classical RK4 step of length h (4 evaluations): z, ż and z̈ at its end, and the
     largest z at which a stage evaluated the force (the stages' reach, for the air's
     exhaustion).
 
-    The stages run in a loop so that the force kernel is compiled (inlined) once.
+    The stages run in a loop so that the force kernel is compiled (inlined) once; the lanes
+    of :func:`harmonic_grid` take the same stages (:func:`_rk4_stage_point`,
+    :func:`_rk4_stage_accumulate`) for several cases at once.
     """
-    hh = 0.5 * h
     kz = zd
     kv = a0
     sz = zd
@@ -233,29 +267,18 @@ def _rk4_reach(p, mode, s, stop, z, zd, a0, h, ydd_m, yd_m, ydd_e, yd_e):
     acc = a0
     reach = z
     for st in range(4):
+        zz, vv = _rk4_stage_point(st, z, zd, h, kz, kv, sz, sv)
+        if zz > reach:
+            reach = zz
         if st < 2:
-            c = hh
             bydd = ydd_m
             byd = yd_m
         else:
-            c = h
             bydd = ydd_e
             byd = yd_e
-        if st < 3:
-            zz = z + c * kz
-            vv = zd + c * kv
-        else:
-            zz = z + h / 6.0 * sz
-            vv = zd + h / 6.0 * sv
-        if zz > reach:
-            reach = zz
         acc = _accel_inline(p, mode, s, stop, zz, vv, bydd, byd)
         if st < 3:
-            w = 2.0 if st < 2 else 1.0
-            kz = vv
-            kv = acc
-            sz += w * vv
-            sv += w * acc
+            kz, kv, sz, sv = _rk4_stage_accumulate(st, vv, acc, kz, kv, sz, sv)
     return zz, vv, acc, reach
 
 
@@ -426,6 +449,18 @@ def _track(track, ext, z0, zd0, a0, z1, zd1, a1, yd0, ydd0, yd1, ydd1, h):
 
 
 @njit(inline=INLINE)
+def _slip_reversed(mode, s, zd1):
+    """Whether a ``karnopp`` slip in direction s ended inside the step (ż reached 0)."""
+    return mode == MODE_KARNOPP and s * zd1 <= 0.0
+
+
+@njit(inline=INLINE)
+def _stop_crossed(stop, zc, z1):
+    """Whether z crossed Z_c inside the step, into or out of the hydraulic stop (eq. 2.47)."""
+    return (not stop and z1 >= zc) or (stop and z1 < zc)
+
+
+@njit(inline=INLINE)
 def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
     """Advance the state over one step [t0, t0 + h], handling the events inside it.
 
@@ -509,10 +544,10 @@ def _advance_inline(p, mode, exc, t0, h, state, base, ext, track):
             continue
         kind = 0
         u = 1.0
-        if mode == MODE_KARNOPP and s * zd1 <= 0.0:
+        if _slip_reversed(mode, s, zd1):
             kind = 1
             u = _hermite_root(zd, a, zd1, a1, hs, s)
-        if (not stop and z1 >= zc) or (stop and z1 < zc):
+        if _stop_crossed(stop, zc, z1):
             side = -1.0 if not stop else 1.0
             uz = _hermite_root(z - zc, zd, z1 - zc, zd1, hs, side)
             if kind == 0 or uz < u:
@@ -725,6 +760,115 @@ def _extrapolation_update(hz, hv, nh, hopeless, count, err, tolerance, left, z0,
     return EXTRAPOLATE_NONE, 0.0, 0.0, 3, hopeless
 
 
+#: Cases one thread of :func:`harmonic_grid` advances together, step by step (its *lanes*).
+#: A case's RK4 step is one chain of dependent operations (each stage's force needs the one
+#: before), so one case at a time leaves most of the processor idle (~100 ns a step here);
+#: the stages of two independent cases interleave in its pipeline. Measured on the chapter 6
+#: search's 1504 calls (``benchmarks/bench_lanes.py``, one thread): 2 lanes took 34 s, 3 lanes
+#: 46 s, 4 lanes 41 s, against ~48-63 s one case at a time; on 16 cases that all run long,
+#: 2 to 8 lanes all take 57-62 ns a step. More lanes only idle when few cases run long.
+LANES: int = 2
+
+#: What :func:`_period_end` tells a harmonic case to do after a period.
+PERIOD_GO_ON, PERIOD_CONVERGED, PERIOD_GIVE_UP = range(3)
+
+
+@njit(inline=INLINE)
+def _harmonic_tables(amp, omega, steps, tab_ydd, tab_yd):
+    """Base acceleration and velocity at the stage times j·h/2 of one period (they repeat
+    every period), into ``tab_ydd``, ``tab_yd`` (length ``2·steps + 1``)."""
+    for j in range(2 * steps + 1):
+        ph = math.pi * j / steps
+        tab_ydd[j] = -amp * omega * omega * math.sin(ph)
+        tab_yd[j] = amp * omega * math.cos(ph)
+
+
+@njit(inline=INLINE)
+def _harmonic_start(p, mode, ydd0, yd0):
+    """OPTF's initial state: the mass at rest (x = ẋ = 0) while the base starts moving
+    with ``(ÿ, ẏ)(0) = (ydd0, yd0)``; one force evaluation."""
+    z = 0.0
+    zd = -yd0
+    stop = stop_engaged(p, z)
+    s = -1.0
+    a = _accel(p, mode, s, stop, z, zd, ydd0, yd0)
+    return (z, zd, a, stop, False, s)
+
+
+@njit(inline=INLINE)
+def _period_begin(ext, k, count, hopeless, consecutive, min_periods, max_periods):
+    """Reset the period's extrema in ``ext``; whether period k needs them tracked (only a
+    period that can turn out to be the last one does)."""
+    ext[0] = np.inf
+    ext[1] = -np.inf
+    ext[2] = np.inf
+    ext[3] = -np.inf
+    ext[4] = 0.0
+    return (
+        (count + 1 >= consecutive and k + 1 >= min_periods)
+        or k == max_periods - 1
+        or hopeless >= GIVE_UP_ESTIMATES - 1
+    )
+
+
+@njit(inline=INLINE)
+def _period_end(
+    p, mode, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate,
+    done, count, nh, hopeless, hz, hv, z_start, zd_start, stuck_start, state, ydd0, yd0,
+):  # fmt: skip
+    """The steady-state rule after ``done`` periods, and ``accelerate``'s jump.
+
+    The period went from ``(z_start, zd_start, stuck_start)`` to ``state``; ``count``
+    periods in a row met the tolerance before it. Returns (action, count, nh, hopeless,
+    state, evaluations): :data:`PERIOD_CONVERGED`, :data:`PERIOD_GIVE_UP` (``accelerate``
+    predicts no convergence) or :data:`PERIOD_GO_ON`, with the state the next period starts
+    from (moved to the extrapolated fixed point when ``accelerate`` jumps; ``(ÿ, ẏ)`` at a
+    period's start ``(ydd0, yd0)``).
+    """
+    z, zd, a, stop, stuck, s = state
+    err = max(abs(z - z_start) / amp, abs(zd - zd_start) / vscale)
+    if stuck != stuck_start:
+        err = np.inf
+    if err <= tolerance:
+        count += 1
+    else:
+        count = 0
+    if count >= consecutive and done >= min_periods:
+        return PERIOD_CONVERGED, count, nh, hopeless, state, 0
+    if accelerate:
+        if stuck or stuck_start or not math.isfinite(err):
+            nh = 0
+            hopeless = 0
+        else:
+            action, zs, vs, nh, hopeless = _extrapolation_update(
+                hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
+                z_start / amp, zd_start / vscale, z / amp, zd / vscale,
+            )  # fmt: skip
+            if action == EXTRAPOLATE_GIVE_UP:
+                return PERIOD_GIVE_UP, count, nh, hopeless, state, 0
+            if action == EXTRAPOLATE_JUMP:
+                z = zs * amp
+                zd = vs * vscale
+                stop = stop_engaged(p, z)
+                if mode == MODE_KARNOPP:
+                    s = 1.0 if zd > 0.0 else -1.0
+                a = _accel(p, mode, s, stop, z, zd, ydd0, yd0)
+                return PERIOD_GO_ON, count, nh, hopeless, (z, zd, a, stop, stuck, s), 1
+    return PERIOD_GO_ON, count, nh, hopeless, state, 0
+
+
+@njit(inline=INLINE)
+def _harmonic_result(ext, vscale, amp, tolerance, slipped_any, done, converged, evals):
+    """The outputs of a run that completed ``done`` periods (see :func:`harmonic_case`)."""
+    tr = max(abs(ext[0]), abs(ext[1])) / vscale
+    rel = 0.5 * (ext[3] - ext[2])
+    zabs = max(abs(ext[2]), abs(ext[3]))
+    # Stuck: no slip in the last period, or a slip smaller than the tolerance (the karnopp
+    # model approaches the edge of its stick region asymptotically, with ever smaller slips).
+    stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
+    return tr, rel, stuck_out, done, converged, evals, zabs, STATUS_OK, np.nan
+
+
 @njit_cached()
 def harmonic_case(
     p,
@@ -797,21 +941,11 @@ def harmonic_case(
         return 1.0, 0.0, True, 0, True, 0, 0.0, STATUS_OK, np.nan
     period = 1.0 / freq
     h = period / steps
-    # Base motion at the stage times j·h/2 of one period (they repeat every period).
     tab_ydd = np.empty(2 * steps + 1)
     tab_yd = np.empty(2 * steps + 1)
-    for j in range(2 * steps + 1):
-        ph = math.pi * j / steps
-        tab_ydd[j] = -amp * omega * omega * math.sin(ph)
-        tab_yd[j] = amp * omega * math.cos(ph)
-    # OPTF's initial state: the mass at rest (x = ẋ = 0) while the base starts moving.
-    z = 0.0
-    zd = -tab_yd[0]
-    stop = stop_engaged(p, z)
-    stuck = False
-    s = -1.0
-    a = _accel(p, mode, s, stop, z, zd, tab_ydd[0], tab_yd[0])
-    state = (z, zd, a, stop, stuck, s)
+    _harmonic_tables(amp, omega, steps, tab_ydd, tab_yd)
+    state = _harmonic_start(p, mode, tab_ydd[0], tab_yd[0])
+    z, zd, a, stop, stuck, s = state
     exc = (amp, omega, 0.0)
     evals = 1
     ext = np.empty(6)
@@ -829,19 +963,9 @@ def harmonic_case(
         z_start = z
         zd_start = zd
         stuck_start = stuck
-        ext[0] = np.inf
-        ext[1] = -np.inf
-        ext[2] = np.inf
-        ext[3] = -np.inf
-        ext[4] = 0.0
         slipped_any = False
         t0 = k * period
-        # Only a period that can be the last one needs its extrema.
-        track = (
-            (count + 1 >= consecutive and k + 1 >= min_periods)
-            or k == max_periods - 1
-            or hopeless >= GIVE_UP_ESTIMATES - 1
-        )
+        track = _period_begin(ext, k, count, hopeless, consecutive, min_periods, max_periods)
         for i in range(steps):
             if record:
                 rec[REC_T, i] = t0 + i * h
@@ -874,43 +998,270 @@ def harmonic_case(
             rec[REC_XD, steps] = zd + tab_yd[2 * steps]
             rec[REC_XDD, steps] = a + tab_ydd[2 * steps]
         done = k + 1
-        err = max(abs(z - z_start) / amp, abs(zd - zd_start) / vscale)
-        if stuck != stuck_start:
-            err = np.inf
-        if err <= tolerance:
-            count += 1
-        else:
-            count = 0
-        if count >= consecutive and done >= min_periods:
+        action, count, nh, hopeless, state, ev = _period_end(
+            p, mode, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate,
+            done, count, nh, hopeless, hz, hv, z_start, zd_start, stuck_start, state,
+            tab_ydd[0], tab_yd[0],
+        )  # fmt: skip
+        z, zd, a, stop, stuck, s = state
+        evals += ev
+        if action == PERIOD_CONVERGED:
             converged = True
             break
-        if accelerate:
-            if stuck or stuck_start or not math.isfinite(err):
-                nh = 0
-                hopeless = 0
-            else:
-                action, zs, vs, nh, hopeless = _extrapolation_update(
-                    hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
-                    z_start / amp, zd_start / vscale, z / amp, zd / vscale,
-                )  # fmt: skip
-                if action == EXTRAPOLATE_GIVE_UP:
+        if action == PERIOD_GIVE_UP:
+            break
+    return _harmonic_result(ext, vscale, amp, tolerance, slipped_any, done, converged, evals)
+
+
+@njit(inline=INLINE)
+def _write_harmonic(out, c, result):
+    """Row c of :func:`harmonic_grid`'s output from a :func:`harmonic_case` result tuple."""
+    tr, rel, stuck, periods, conv, evals, zabs, status, t_ev = result
+    out[c, OUT_TR] = tr
+    out[c, OUT_REL_AMP] = rel
+    out[c, OUT_STUCK] = 1.0 if stuck else 0.0
+    out[c, OUT_PERIODS] = periods
+    out[c, OUT_CONVERGED] = 1.0 if conv else 0.0
+    out[c, OUT_EVALS] = evals
+    out[c, OUT_MAX_Z] = zabs
+    out[c, OUT_STATUS] = status
+    out[c, OUT_EVENT_T] = t_ev
+
+
+@njit
+def _harmonic_lanes(
+    params, amps, freqs, mode, steps, tolerance, min_periods, max_periods, consecutive,
+    accelerate, first, stride, out,
+):  # fmt: skip
+    """The cases ``first, first + stride, …`` of :func:`harmonic_grid`, :data:`LANES` at a
+    time, each to the bit as :func:`harmonic_case` computes it alone.
+
+    Every lane holds one case's run, at its own period and step. A round advances every
+    lane by one step: the RK4 stages of the lanes that slip are taken together, stage by
+    stage (:func:`_rk4_stage_point`, :func:`_rk4_stage_accumulate`: the operations of
+    :func:`_rk4_reach`, in its order), so that their dependency chains overlap. A lane whose
+    step holds an event (stuck, a slip reversal, the stop's edge, a stage reaching the air's
+    exhaustion) takes the step again with :func:`_advance`, which handles it from the same
+    start (its first RK4 step is the one just taken). After its last step a lane's period
+    ends as in :func:`harmonic_case` (:func:`_period_end`); a finished case writes its row
+    of ``out`` and the lane takes the next case.
+    """
+    # The mode as a run-time value for the separately compiled functions (a literal would
+    # compile them once more); the inlined force kernels of the stages see the literal.
+    run_mode = np.int64(mode)
+    n = amps.shape[0]
+    width = 2 * steps + 1
+    tab_ydd = np.empty((LANES, width))
+    tab_yd = np.empty((LANES, width))
+    ext = np.empty((LANES, 6))
+    hz = np.empty((LANES, 4))
+    hv = np.empty((LANES, 4))
+    case = np.full(LANES, -1, dtype=np.int64)
+    need = np.ones(LANES, dtype=np.bool_)
+    # Per lane: the state (z, ż, z̈, stop, stuck, s), the excitation, the period's start and
+    # the counters of harmonic_case.
+    lz = np.zeros(LANES)
+    lzd = np.zeros(LANES)
+    la = np.zeros(LANES)
+    ls = np.zeros(LANES)
+    lstop = np.zeros(LANES, dtype=np.bool_)
+    lstuck = np.zeros(LANES, dtype=np.bool_)
+    lamp = np.ones(LANES)
+    lomega = np.ones(LANES)
+    lperiod = np.ones(LANES)
+    lh = np.ones(LANES)
+    lzex = np.zeros(LANES)
+    lzc = np.zeros(LANES)
+    z_start = np.zeros(LANES)
+    zd_start = np.zeros(LANES)
+    stuck_start = np.zeros(LANES, dtype=np.bool_)
+    track = np.zeros(LANES, dtype=np.bool_)
+    slipped_any = np.zeros(LANES, dtype=np.bool_)
+    period_k = np.zeros(LANES, dtype=np.int64)
+    step_i = np.zeros(LANES, dtype=np.int64)
+    count = np.zeros(LANES, dtype=np.int64)
+    nh = np.zeros(LANES, dtype=np.int64)
+    hopeless = np.zeros(LANES, dtype=np.int64)
+    evals = np.zeros(LANES, dtype=np.int64)
+    # This round's RK4 step of the slipping lanes.
+    plain = np.zeros(LANES, dtype=np.bool_)
+    hs = np.zeros(LANES)
+    kz = np.zeros(LANES)
+    kv = np.zeros(LANES)
+    sz = np.zeros(LANES)
+    sv = np.zeros(LANES)
+    z1 = np.zeros(LANES)
+    zd1 = np.zeros(LANES)
+    a1 = np.zeros(LANES)
+    reach = np.zeros(LANES)
+    nxt = first
+    while True:
+        # A lane that needs a case takes the next one that is not stuck for the whole run
+        # (those are written at once), and starts it as harmonic_case does.
+        busy = False
+        for ln in range(LANES):
+            if need[ln]:
+                need[ln] = False
+                case[ln] = -1
+                while nxt < n:
+                    c = nxt
+                    nxt += stride
+                    p = params[c]
+                    amp = amps[c]
+                    freq = freqs[c]
+                    if mode == MODE_THESIS and thesis_whole_run_stuck(p, amp, freq):
+                        result = (1.0, 0.0, True, 0, True, 0, 0.0, STATUS_OK, np.nan)
+                        _write_harmonic(out, c, result)
+                        continue
+                    omega = 2.0 * math.pi * freq
+                    period = 1.0 / freq
+                    case[ln] = c
+                    lamp[ln] = amp
+                    lomega[ln] = omega
+                    lperiod[ln] = period
+                    lh[ln] = period / steps
+                    lzex[ln] = air_exhaustion_travel(p)
+                    lzc[ln] = p[I_ZC]
+                    _harmonic_tables(amp, omega, steps, tab_ydd[ln], tab_yd[ln])
+                    state = _harmonic_start(p, run_mode, tab_ydd[ln, 0], tab_yd[ln, 0])
+                    lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln] = state
+                    evals[ln] = 1
+                    ext[ln, 5] = -1.0
+                    nh[ln] = 0
+                    hopeless[ln] = 0
+                    count[ln] = 0
+                    period_k[ln] = 0
+                    step_i[ln] = 0
+                    z_start[ln] = lz[ln]
+                    zd_start[ln] = lzd[ln]
+                    stuck_start[ln] = lstuck[ln]
+                    slipped_any[ln] = False
+                    track[ln] = _period_begin(
+                        ext[ln], 0, 0, 0, consecutive, min_periods, max_periods
+                    )
                     break
-                if action == EXTRAPOLATE_JUMP:
-                    z = zs * amp
-                    zd = vs * vscale
-                    stop = stop_engaged(p, z)
-                    if mode == MODE_KARNOPP:
-                        s = 1.0 if zd > 0.0 else -1.0
-                    a = _accel(p, mode, s, stop, z, zd, tab_ydd[0], tab_yd[0])
-                    evals += 1
-                    state = (z, zd, a, stop, stuck, s)
-    tr = max(abs(ext[0]), abs(ext[1])) / vscale
-    rel = 0.5 * (ext[3] - ext[2])
-    zabs = max(abs(ext[2]), abs(ext[3]))
-    # Stuck: no slip in the last period, or a slip smaller than the tolerance (the karnopp
-    # model approaches the edge of its stick region asymptotically, with ever smaller slips).
-    stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
-    return tr, rel, stuck_out, done, converged, evals, zabs, STATUS_OK, np.nan
+            if case[ln] >= 0:
+                busy = True
+        if not busy:
+            return
+        # The step of every slipping lane, the stages of all lanes together.
+        for ln in range(LANES):
+            plain[ln] = False
+            if case[ln] < 0 or lstuck[ln]:
+                continue
+            t = period_k[ln] * lperiod[ln] + step_i[ln] * lh[ln]
+            hs[ln] = (t + lh[ln]) - t
+            if hs[ln] > 0.0:
+                plain[ln] = True
+                kz[ln] = lzd[ln]
+                kv[ln] = la[ln]
+                sz[ln] = lzd[ln]
+                sv[ln] = la[ln]
+                reach[ln] = lz[ln]
+        for st in range(4):
+            for ln in range(LANES):
+                if not plain[ln]:
+                    continue
+                zz, vv = _rk4_stage_point(
+                    st, lz[ln], lzd[ln], hs[ln], kz[ln], kv[ln], sz[ln], sv[ln]
+                )
+                if zz > reach[ln]:
+                    reach[ln] = zz
+                j = 2 * step_i[ln] + (1 if st < 2 else 2)
+                acc = _accel_inline(
+                    params[case[ln]], mode, ls[ln], lstop[ln], zz, vv, tab_ydd[ln, j], tab_yd[ln, j]
+                )
+                if st < 3:
+                    kz[ln], kv[ln], sz[ln], sv[ln] = _rk4_stage_accumulate(
+                        st, vv, acc, kz[ln], kv[ln], sz[ln], sv[ln]
+                    )
+                else:
+                    z1[ln] = zz
+                    zd1[ln] = vv
+                    a1[ln] = acc
+        # Each lane's step: the plain one taken, or the step again with its events.
+        for ln in range(LANES):
+            c = case[ln]
+            if c < 0:
+                continue
+            i = step_i[ln]
+            j = 2 * i
+            if (
+                plain[ln]
+                and reach[ln] < lzex[ln]
+                and not _slip_reversed(mode, ls[ln], zd1[ln])
+                and not _stop_crossed(lstop[ln], lzc[ln], z1[ln])
+            ):
+                if track[ln]:
+                    _track(
+                        track[ln], ext[ln], lz[ln], lzd[ln], la[ln], z1[ln], zd1[ln], a1[ln],
+                        tab_yd[ln, j], tab_ydd[ln, j], tab_yd[ln, j + 2], tab_ydd[ln, j + 2],
+                        hs[ln],
+                    )  # fmt: skip
+                lz[ln] = z1[ln]
+                lzd[ln] = zd1[ln]
+                la[ln] = a1[ln]
+                evals[ln] += 4
+                slipped_any[ln] = True
+            else:
+                base = (
+                    tab_ydd[ln, j],
+                    tab_yd[ln, j],
+                    tab_ydd[ln, j + 1],
+                    tab_yd[ln, j + 1],
+                    tab_ydd[ln, j + 2],
+                    tab_yd[ln, j + 2],
+                )
+                state = (lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln])
+                state, ev, sl = _advance(
+                    params[c], run_mode, (lamp[ln], lomega[ln], 0.0),
+                    period_k[ln] * lperiod[ln] + i * lh[ln], lh[ln], state, base, ext[ln],
+                    track[ln],
+                )  # fmt: skip
+                lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln] = state
+                evals[ln] += ev
+                if sl:
+                    slipped_any[ln] = True
+                if ext[ln, 5] >= 0.0:
+                    # The air column is exhausted: the run stops at the event.
+                    result = (
+                        np.nan, np.nan, False, period_k[ln] + 1, False, evals[ln], abs(lz[ln]),
+                        STATUS_AIR_EXHAUSTED, ext[ln, 5],
+                    )  # fmt: skip
+                    _write_harmonic(out, c, result)
+                    need[ln] = True
+                    continue
+            step_i[ln] = i + 1
+            if i + 1 < steps:
+                continue
+            done = period_k[ln] + 1
+            amp = lamp[ln]
+            vscale = amp * lomega[ln]
+            state = (lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln])
+            action, count[ln], nh[ln], hopeless[ln], state, ev = _period_end(
+                params[c], run_mode, amp, vscale, tolerance, consecutive, min_periods, max_periods,
+                accelerate, done, count[ln], nh[ln], hopeless[ln], hz[ln], hv[ln],
+                z_start[ln], zd_start[ln], stuck_start[ln], state, tab_ydd[ln, 0], tab_yd[ln, 0],
+            )  # fmt: skip
+            lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln] = state
+            evals[ln] += ev
+            if action != PERIOD_GO_ON or done == max_periods:
+                result = _harmonic_result(
+                    ext[ln], vscale, amp, tolerance, slipped_any[ln], done,
+                    action == PERIOD_CONVERGED, evals[ln],
+                )  # fmt: skip
+                _write_harmonic(out, c, result)
+                need[ln] = True
+                continue
+            period_k[ln] = done
+            step_i[ln] = 0
+            z_start[ln] = lz[ln]
+            zd_start[ln] = lzd[ln]
+            stuck_start[ln] = lstuck[ln]
+            slipped_any[ln] = False
+            track[ln] = _period_begin(
+                ext[ln], done, count[ln], hopeless[ln], consecutive, min_periods, max_periods
+            )
 
 
 @njit_cached(parallel=True)
@@ -924,9 +1275,16 @@ def harmonic_grid(
     min_periods,
     max_periods,
     consecutive,
-    accelerate=False,
+    accelerate,
+    threads,
 ):
     """Steady-state responses of many cases in parallel.
+
+    Each of ``threads`` threads (``numba.get_num_threads()``, which compiled code cannot
+    call without losing the on-disk cache) takes every ``threads``-th case (so each gets a similar mix of cheap, stuck
+    or fast-settling, and expensive cases) and runs them :data:`LANES` at a time
+    (:func:`_harmonic_lanes`); each case's result is the one :func:`harmonic_case` gives
+    alone, to the bit.
 
     Parameters
     ----------
@@ -936,43 +1294,32 @@ def harmonic_grid(
         Base amplitude Y (m) and frequency (Hz) of each case.
     mode, steps, tolerance, min_periods, max_periods, consecutive, accelerate
         As :func:`harmonic_case`.
+    threads : int
+        Threads to share the cases (at least 1).
 
     Returns
     -------
     ndarray, shape (n, N_OUT)
-        Columns ``OUT_TR`` … ``OUT_MAX_Z`` (booleans as 0/1).
+        Columns ``OUT_TR`` … ``OUT_EVENT_T`` (booleans as 0/1).
     """
     n = amps.shape[0]
     out = np.empty((n, N_OUT))
-    dummy = np.empty((5, 1))
-    # The literal False is kept: numba compiles this harmonic_case apart from the one
-    # steady_state() calls (record a run-time bool), about 8 s more from an empty cache, but
-    # with record a run-time flag the time loop ran 4 % slower (300 unconverged cases of the
-    # chapter 6 search, 6 alternated runs).
-    for c in prange(n):
-        tr, rel, stuck, periods, conv, evals, zabs, status, t_ev = harmonic_case(
-            params[c],
-            amps[c],
-            freqs[c],
-            mode,
-            steps,
-            tolerance,
-            min_periods,
-            max_periods,
-            consecutive,
-            False,
-            dummy,
-            accelerate,
-        )
-        out[c, OUT_TR] = tr
-        out[c, OUT_REL_AMP] = rel
-        out[c, OUT_STUCK] = 1.0 if stuck else 0.0
-        out[c, OUT_PERIODS] = periods
-        out[c, OUT_CONVERGED] = 1.0 if conv else 0.0
-        out[c, OUT_EVALS] = evals
-        out[c, OUT_MAX_Z] = zabs
-        out[c, OUT_STATUS] = status
-        out[c, OUT_EVENT_T] = t_ev
+    threads = min(threads, n)
+    # The thread's first case and the stride as int64 (the parfor's index is unsigned, and
+    # numba types uint64 + int64 as float64).
+    for g in prange(threads):
+        # The stick model as a literal: one compiled copy of the lanes per model (its force
+        # kernel without the other model's branch: 1.7x faster stages).
+        if mode == MODE_THESIS:
+            _harmonic_lanes(
+                params, amps, freqs, MODE_THESIS, steps, tolerance, min_periods, max_periods,
+                consecutive, accelerate, np.int64(g), np.int64(threads), out,
+            )  # fmt: skip
+        else:
+            _harmonic_lanes(
+                params, amps, freqs, MODE_KARNOPP, steps, tolerance, min_periods, max_periods,
+                consecutive, accelerate, np.int64(g), np.int64(threads), out,
+            )  # fmt: skip
     return out
 
 

@@ -386,7 +386,7 @@ def _load_engine(q: np.ndarray | None = None) -> None:
         return
     empty = np.zeros(0)
     if q is None:
-        engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False)
+        engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False, 1)
     else:
         engine.physical_harmonic_grid(
             np.zeros((0, N_KEYS)), q, empty, empty, empty, empty, 1, 1.0, 1, 1, 1, False
@@ -431,16 +431,12 @@ def run_grid(
         table = np.ascontiguousarray(params, dtype=np.float64)
         if table.shape != (amps.size, N_KEYS):
             raise ValueError(f"params: expected shape ({amps.size}, 15), got {table.shape}")
-    # numba splits the prange into one contiguous block per thread: deal the cases out
-    # round-robin so that every block gets a similar mix of cheap (stuck, fast-settling) and
-    # expensive cases.
-    order = np.argsort(np.arange(amps.size) % numba.get_num_threads(), kind="stable")
     _load_engine()
     start = time.perf_counter()
-    dealt = engine.harmonic_grid(
-        table[order],
-        amps[order],
-        freqs[order],
+    out = engine.harmonic_grid(
+        table,
+        amps,
+        freqs,
         mode,
         num["steps_per_period"],
         num["tolerance"],
@@ -448,10 +444,9 @@ def run_grid(
         num["max_periods"],
         num["consecutive"],
         num["accelerate"],
+        numba.get_num_threads(),
     )
     seconds = time.perf_counter() - start
-    out = np.empty_like(dealt)
-    out[order] = dealt
     return out, seconds
 
 
