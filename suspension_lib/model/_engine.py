@@ -763,10 +763,11 @@ def _extrapolation_update(hz, hv, nh, hopeless, count, err, tolerance, left, z0,
 #: Cases one thread of :func:`harmonic_grid` advances together, step by step (its *lanes*).
 #: A case's RK4 step is one chain of dependent operations (each stage's force needs the one
 #: before), so one case at a time leaves most of the processor idle (~100 ns a step here);
-#: the stages of two independent cases interleave in its pipeline. Measured on the chapter 6
-#: search's 1504 calls (``benchmarks/bench_lanes.py``, one thread): 2 lanes took 34 s, 3 lanes
-#: 46 s, 4 lanes 41 s, against ~48-63 s one case at a time; on 16 cases that all run long,
-#: 2 to 8 lanes all take 57-62 ns a step. More lanes only idle when few cases run long.
+#: the stages of two independent cases interleave in its pipeline. ``benchmarks/bench_lanes.py``
+#: (``benchmarks/results/lanes.txt``): 2 lanes take 0.57 of the time of one case at a time
+#: (about 58 against 101 ns a step, one thread), on the chapter 6 search's cases and on the
+#: optf surface. On 16 cases that all run long, 2 to 8 lanes all took 57-62 ns a step; on the
+#: search (few cases run long in each call) 3 and 4 lanes took 1.4 and 1.2 times as long as 2.
 LANES: int = 2
 
 #: What :func:`_period_end` tells a harmonic case to do after a period.
