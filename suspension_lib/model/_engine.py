@@ -1059,42 +1059,12 @@ def _harmonic_lanes(
     hv = np.empty((LANES, 4))
     case = np.full(LANES, -1, dtype=np.int64)
     need = np.ones(LANES, dtype=np.bool_)
-    # Per lane: the state (z, ż, z̈, stop, stuck, s), the excitation, the period's start and
-    # the counters of harmonic_case.
-    lz = np.zeros(LANES)
-    lzd = np.zeros(LANES)
-    la = np.zeros(LANES)
-    ls = np.zeros(LANES)
-    lstop = np.zeros(LANES, dtype=np.bool_)
-    lstuck = np.zeros(LANES, dtype=np.bool_)
-    lamp = np.ones(LANES)
-    lomega = np.ones(LANES)
-    lperiod = np.ones(LANES)
-    lh = np.ones(LANES)
-    lzex = np.zeros(LANES)
-    lzc = np.zeros(LANES)
-    z_start = np.zeros(LANES)
-    zd_start = np.zeros(LANES)
-    stuck_start = np.zeros(LANES, dtype=np.bool_)
-    track = np.zeros(LANES, dtype=np.bool_)
-    slipped_any = np.zeros(LANES, dtype=np.bool_)
-    period_k = np.zeros(LANES, dtype=np.int64)
-    step_i = np.zeros(LANES, dtype=np.int64)
-    count = np.zeros(LANES, dtype=np.int64)
-    nh = np.zeros(LANES, dtype=np.int64)
-    hopeless = np.zeros(LANES, dtype=np.int64)
-    evals = np.zeros(LANES, dtype=np.int64)
-    # This round's RK4 step of the slipping lanes.
-    plain = np.zeros(LANES, dtype=np.bool_)
-    hs = np.zeros(LANES)
-    kz = np.zeros(LANES)
-    kv = np.zeros(LANES)
-    sz = np.zeros(LANES)
-    sv = np.zeros(LANES)
-    z1 = np.zeros(LANES)
-    zd1 = np.zeros(LANES)
-    a1 = np.zeros(LANES)
-    reach = np.zeros(LANES)
+    # Per lane (one column each): the state (z, ż, z̈, stop, stuck, s), the excitation, the
+    # period's start and the counters of harmonic_case; then this round's RK4 step.
+    lz, lzd, la, ls, lamp, lomega, lperiod, lh, lzex, lzc, z_start, zd_start = np.zeros((12, LANES))
+    lstop, lstuck, stuck_start, track, slipped_any, plain = np.zeros((6, LANES), dtype=np.bool_)
+    period_k, step_i, count, nh, hopeless, evals = np.zeros((6, LANES), dtype=np.int64)
+    hs, kz, kv, sz, sv, z1, zd1, a1, reach = np.zeros((9, LANES))
     nxt = first
     while True:
         # A lane that needs a case takes the next one that is not stuck for the whole run
@@ -1282,10 +1252,10 @@ def harmonic_grid(
     """Steady-state responses of many cases in parallel.
 
     Each of ``threads`` threads (``numba.get_num_threads()``, which compiled code cannot
-    call without losing the on-disk cache) takes every ``threads``-th case (so each gets a similar mix of cheap, stuck
-    or fast-settling, and expensive cases) and runs them :data:`LANES` at a time
-    (:func:`_harmonic_lanes`); each case's result is the one :func:`harmonic_case` gives
-    alone, to the bit.
+    call without losing the on-disk cache) takes every ``threads``-th case (so each gets a
+    similar mix of cheap, stuck or fast-settling, and expensive cases) and runs them
+    :data:`LANES` at a time (:func:`_harmonic_lanes`); each case's result is the one
+    :func:`harmonic_case` gives alone, to the bit.
 
     Parameters
     ----------
