@@ -20,7 +20,11 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import os
+import shutil
+import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -41,6 +45,48 @@ def pytest_unconfigure(config):
     gc.freeze()
 
 
+def _start_kernel_zygote(config) -> None:
+    """Chapter kernels forked from a process that has imported the chapters' modules
+    (``tests/support/kernel_fork.py``, which says how and why), one such process per process
+    that runs tests: an xdist worker, or pytest without xdist. Its kernelspec ``python3``
+    goes first on ``JUPYTER_PATH`` for this process and those it starts; both are set before
+    the zygote starts, so that its environment is the kernels'. Kernels started before it is
+    ready, and kernels with another environment, start as without it."""
+    if os.environ.get("SUSPENSION_TEST_KERNEL_FORK") == "0":
+        return
+    if config.pluginmanager.hasplugin("dsession"):  # the xdist controller runs no test
+        return
+    support = Path(__file__).parent / "tests" / "support"
+    sys.path.insert(0, str(support))
+    try:
+        import kernel_fork
+    finally:
+        sys.path.remove(str(support))
+    folder = tempfile.mkdtemp(prefix="suspension-kernels-")
+    path = os.path.join(folder, "zygote.sock")
+    previous = {k: os.environ.get(k) for k in ("JUPYTER_PATH", kernel_fork.SOCKET_ENV)}
+    os.environ["JUPYTER_PATH"] = os.pathsep.join(
+        filter(None, [kernel_fork.install_kernelspec(folder), previous["JUPYTER_PATH"]])
+    )
+    os.environ[kernel_fork.SOCKET_ENV] = path
+    zygote = subprocess.Popen(
+        [sys.executable, "-Xfrozen_modules=off", kernel_fork.__file__, "serve", path],
+        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+    )  # fmt: skip
+
+    def stop():
+        zygote.kill()
+        zygote.wait()
+        shutil.rmtree(folder, ignore_errors=True)
+        for key, value in previous.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+
+    config.add_cleanup(stop)
+
+
 def pytest_configure(config):
     """nbval's kernels over Unix-domain sockets, as the pipeline's
     (:mod:`suspension_lib.reproduction.kernels`). nbval already stops them as the pipeline
@@ -51,6 +97,7 @@ def pytest_configure(config):
     the name its ``start_new_kernel`` looks up is replaced, for this process, by one that
     adds the socket settings of one more kernel. The sockets' folder goes at the end.
     """
+    _start_kernel_zygote(config)
     try:
         import nbval.kernel
     except ImportError:

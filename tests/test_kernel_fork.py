@@ -1,0 +1,78 @@
+"""The test session's forked chapter kernels (``tests/support/kernel_fork.py``) show a chapter
+what an ordinary kernel shows it."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import nbclient
+import nbformat
+import pytest
+from support import kernel_fork
+
+from suspension_lib.reproduction.kernels import kernel_config
+
+#: A chapter's imports, then what they and the kernel set that a cell can see.
+PROBE = """
+import json, os, sys, warnings
+preloaded = "pandas" in sys.modules
+import matplotlib, matplotlib.pyplot as plt, numpy as np, pandas as pd
+from suspension_lib import design, params, plotting
+from suspension_lib.dampers import experiments
+from suspension_lib.stochastic import montecarlo
+from pandas._config import config as pd_config
+fig, ax = plt.subplots()
+plt.close(fig)
+state = {
+    "pandas": sorted((k, repr(pd.get_option(k))) for k in pd_config._registered_options),
+    "rcParams": sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()),
+    "backend": matplotlib.get_backend(),
+    "numpy": repr(sorted(np.get_printoptions().items())),
+    "warnings": [[f[0], f[1] and f[1].pattern, f[2].__qualname__, f[3], f[4]]
+                 for f in warnings.filters],
+    "path": sys.path,
+    "argv0": sys.argv[0],
+    "cwd": os.getcwd(),
+    "env": sorted(os.environ.items()),
+    "main": sorted(k for k in vars(sys.modules["__main__"]) if not k.startswith("_")),
+}
+print(json.dumps({"preloaded": preloaded, "state": state}))
+"""
+
+
+def _probe(folder) -> dict:
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(PROBE)]
+    nbclient.NotebookClient(
+        nb, kernel_name="python3", timeout=120, config=kernel_config(),
+        resources={"metadata": {"path": str(folder)}},
+    ).execute()  # fmt: skip
+    outputs = nb.cells[0].outputs
+    text = "".join(o["text"] for o in outputs if o.get("name") == "stdout")
+    return json.loads(text.strip().splitlines()[-1])
+
+
+@pytest.mark.skipif(
+    kernel_fork.SOCKET_ENV not in os.environ, reason="no kernel zygote in this session"
+)
+def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(tmp_path, monkeypatch):
+    forked = _probe(tmp_path)
+    monkeypatch.setenv("SUSPENSION_TEST_KERNEL_FORK", "0")
+    ordinary = _probe(tmp_path)
+    assert forked["preloaded"] and not ordinary["preloaded"]
+    ordinary["state"]["env"] = [
+        kv for kv in ordinary["state"]["env"] if kv[0] != "SUSPENSION_TEST_KERNEL_FORK"
+    ]
+    # The warnings filters: the same, in the same order within each category (the imports'
+    # filters go before ipykernel's own in a forked kernel, after them in an ordinary one;
+    # only filters that can match the same warning compete).
+    filters = {name: [json.loads(json.dumps(f)) for f in kernel["state"].pop("warnings")]
+               for name, kernel in (("forked", forked), ("ordinary", ordinary))}  # fmt: skip
+    assert sorted(map(repr, filters["forked"])) == sorted(map(repr, filters["ordinary"]))
+    for category in {f[2] for f in filters["ordinary"]}:
+        assert [f for f in filters["forked"] if f[2] == category] == [
+            f for f in filters["ordinary"] if f[2] == category
+        ], category
+    for key, value in ordinary["state"].items():
+        assert forked["state"][key] == value, key
