@@ -49,7 +49,9 @@ html: install
 ## model in one, the listing model and the shock damper in the other), so that the workers and
 ## kernels do not compile the same functions at once; with a warm cache this takes ~3 s. The
 ## book's HTML is built inside the run, by the browser tests (tests/test_browser.py), on one
-## worker beside the other tests, from the committed notebooks.
+## worker beside the other tests, from the committed notebooks. Each worker's chapter kernels
+## are forked from one process that has imported the chapters' modules (tests/support/
+## kernel_fork.py: about 1.3 s less a kernel; SUSPENSION_TEST_KERNEL_FORK=0 switches it off).
 ## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these
 ## machines) no process writes the .pyc of what it imports, so every test subprocess and kernel
 ## would compile the package's sources again (0.3 s for the engine and chapter modules).

@@ -6,7 +6,9 @@ starts last while the other worker idles. A unit is one file (its module fixture
 once; a notebook's cells share one kernel, in order), the Dask files together, or one test
 of :data:`ONE_UNIT_PER_TEST`.
 
-Kernels: nbval's kernels are started over Unix-domain sockets, as the pipeline's
+Kernels: every kernel a test process starts is forked from a process that has imported the
+chapters' modules (:func:`_start_kernel_zygote`, ``tests/support/kernel_fork.py``). nbval's
+kernels are started over Unix-domain sockets, as the pipeline's
 (:mod:`suspension_lib.reproduction.kernels`, which says why: over TCP a kernel can lose one of
 its ports to the Dask tests on the other worker and die before it answers).
 

@@ -90,6 +90,15 @@ def _differs(env: dict[str, str], zygote_env: dict[str, str]) -> list[str]:
     )
 
 
+def _wait_closed(conn: socket.socket) -> None:
+    """Block until the other end of ``conn`` closes (its process exited or was killed)."""
+    try:
+        while conn.recv(64):
+            pass
+    except OSError:
+        pass
+
+
 def launch(args: list[str]) -> None:
     """The kernelspec's command: have the zygote fork the kernel, or start it here."""
     path = os.environ.get(SOCKET_ENV)
@@ -131,12 +140,7 @@ def launch(args: list[str]) -> None:
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, forward)
     conn.settimeout(None)
-    while True:
-        try:
-            if not conn.recv(64):
-                break
-        except InterruptedError:
-            continue
+    _wait_closed(conn)
     sys.exit(0)
 
 
@@ -205,14 +209,7 @@ def _kernel(conn: socket.socket, request: dict, fds: list[int]) -> None:
 
     def watchdog():
         # The launcher's end closes when it exits or is killed: the kernel goes with it.
-        while True:
-            try:
-                if not conn.recv(64):
-                    break
-            except InterruptedError:
-                continue
-            except OSError:
-                break
+        _wait_closed(conn)
         os._exit(1)
 
     threading.Thread(target=watchdog, daemon=True).start()
