@@ -143,6 +143,23 @@ def _doctest_setup(request):
 #: compete for the two cores at once (a worker missing its heartbeat under load fails a test).
 DASK_TEST_FILES = {"test_sweep", "test_sweep_trust"}
 
+
+@pytest.fixture(autouse=True)
+def _environment_kept(request):
+    """The environment of the test process as it was before each Dask test: Dask's nanny
+    writes its workers' variables (``OMP_NUM_THREADS=1``, ``MKL_NUM_THREADS``,
+    ``OPENBLAS_NUM_THREADS``, ``MALLOC_TRIM_THRESHOLD_``, ``PYTHONHASHSEED``,
+    ``__DASK_PARENT_PID``) into the environment of the process that starts it, and every
+    process a later test starts there (the chapter kernels) would inherit them."""
+    if Path(request.node.path).stem not in DASK_TEST_FILES:
+        yield
+        return
+    saved = dict(os.environ)
+    yield
+    os.environ.clear()
+    os.environ.update(saved)
+
+
 #: Files whose tests are independent chapter runs: each test is a unit of its own.
 ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
+import sys
 
 import nbclient
 import nbformat
@@ -53,10 +55,29 @@ def _probe(folder) -> dict:
     return json.loads(text.strip().splitlines()[-1])
 
 
-@pytest.mark.skipif(
-    kernel_fork.SOCKET_ENV not in os.environ, reason="no kernel zygote in this session"
-)
-def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(tmp_path, monkeypatch):
+@pytest.fixture
+def zygote(tmp_path, monkeypatch):
+    """A zygote of this test's own (the session's may refuse: its environment is the one of
+    its start), with its kernelspec first on JUPYTER_PATH."""
+    path = str(tmp_path / "zygote.sock")
+    kernels = tmp_path / "jupyter"
+    monkeypatch.setenv(
+        "JUPYTER_PATH",
+        os.pathsep.join(filter(None, [kernel_fork.install_kernelspec(str(kernels)),
+                                      os.environ.get("JUPYTER_PATH")])),
+    )  # fmt: skip
+    monkeypatch.setenv(kernel_fork.SOCKET_ENV, path)
+    monkeypatch.delenv("SUSPENSION_TEST_KERNEL_FORK", raising=False)
+    process = subprocess.Popen(
+        [sys.executable, "-Xfrozen_modules=off", kernel_fork.__file__, "serve", path],
+        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+    )  # fmt: skip
+    yield process
+    process.kill()
+    process.wait()
+
+
+def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(zygote, tmp_path, monkeypatch):
     forked = _probe(tmp_path)
     monkeypatch.setenv("SUSPENSION_TEST_KERNEL_FORK", "0")
     ordinary = _probe(tmp_path)
