@@ -164,14 +164,14 @@ def _environment_kept(request):
 ONE_UNIT_PER_TEST = {"test_chapters_user_set"}
 
 #: The longest work units, longest first, as measured on the 2-core machine with a warm numba
-#: cache (one worker's seconds, 2026-12-21): the three heavy chapters under nbval (ch6 143,
-#: ch8 92, ch7 65), test_runs (39), the wheel (34), the Dask group (33), the user-set run of
-#: ch7 (32), ch3 under nbval (31), test_cli (27), the user-set run of ch8 (27), the physical
-#: dampers (23), the user-set runs of ch6 and ch3 (19, 18). The browser tests build the book's
-#: HTML first (a few seconds when little changed, 37 s from nothing, as in a fresh clone;
-#: 14 s of browser tests after it): they go early, so that a fresh clone's long build never
-#: starts last. A unit not named here follows them, in collection order. A wrong order costs
-#: time, never a result.
+#: cache (one worker's seconds, 2026-12-24, benchmarks/bench_tests.py): the three heavy
+#: chapters under nbval (ch6 70, ch8 36, ch7 18), the wheel (17), test_runs (15), the Dask
+#: group (22), the user-set run of ch7 (14), test_cli (11), the user-set runs of ch8 and ch6
+#: (10, 9), ch3 under nbval and its user-set run (6 each). The browser tests build the
+#: book's HTML first (a few seconds when little changed, 35 s from nothing, as in a fresh
+#: clone; 14 s of browser tests after it): they go early, so that a fresh clone's long build
+#: never starts last. A unit not named here follows them, in collection order. A wrong order
+#: costs time, never a result.
 LONGEST_FIRST = (
     "ch6_optimization.ipynb",
     "ch8_physical.ipynb",
