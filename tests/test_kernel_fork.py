@@ -70,8 +70,11 @@ def zygote(tmp_path, monkeypatch):
     monkeypatch.delenv("SUSPENSION_TEST_KERNEL_FORK", raising=False)
     process = subprocess.Popen(
         [sys.executable, "-Xfrozen_modules=off", kernel_fork.__file__, "serve", path],
-        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, text=True,
     )  # fmt: skip
+    # Ready once it has imported (a launcher would otherwise wait READY_TIMEOUT_S at most,
+    # then start an ordinary kernel, on a loaded machine).
+    assert process.stdout.readline().strip() == "ready"
     yield process
     process.kill()
     process.wait()
