@@ -74,13 +74,21 @@ def _log(line: str) -> None:
             f.write(f"{os.getpid()} {line}\n")
 
 
-def _kernel_argv(args: list[str]) -> list[str]:
-    return [sys.executable, "-Xfrozen_modules=off", "-m", "ipykernel_launcher", *args]
-
-
 def _own_kernel(args: list[str]) -> None:
-    """Become the kernel without the zygote."""
-    os.execv(sys.executable, _kernel_argv(args))
+    """Become the kernel without the zygote (the command of ipykernel's own kernelspec)."""
+    os.execv(
+        sys.executable, [sys.executable, "-Xfrozen_modules=off", "-m", "ipykernel_launcher", *args]
+    )
+
+
+def _read_line(conn: socket.socket, data: bytes = b"") -> bytes:
+    """``data`` and what ``conn`` sends after it, up to a newline (or the end)."""
+    while not data.endswith(b"\n"):
+        more = conn.recv(1 << 16)
+        if not more:
+            break
+        data += more
+    return data
 
 
 def _differs(env: dict[str, str], zygote_env: dict[str, str]) -> list[str]:
@@ -117,12 +125,7 @@ def launch(args: list[str]) -> None:
         conn.connect(path)
         request = {"args": args, "cwd": os.getcwd(), "env": dict(os.environ)}
         socket.send_fds(conn, [json.dumps(request).encode() + b"\n"], [0, 1, 2])
-        answer = b""
-        while not answer.endswith(b"\n"):
-            chunk = conn.recv(64)
-            if not chunk:
-                break
-            answer += chunk
+        answer = _read_line(conn)
         pid = int(answer) if answer.strip() else 0
     except (OSError, ValueError) as error:
         _log(f"launcher: no zygote ({error!r})")
@@ -258,12 +261,7 @@ def serve(path: str) -> None:
         try:
             conn.settimeout(ANSWER_TIMEOUT_S)
             data, fds, _flags, _addr = socket.recv_fds(conn, 1 << 20, 3)
-            while not data.endswith(b"\n"):
-                more = conn.recv(1 << 20)
-                if not more:
-                    break
-                data += more
-            request = json.loads(data)
+            request = json.loads(_read_line(conn, data))
             conn.settimeout(None)
         except (OSError, ValueError):
             conn.close()
