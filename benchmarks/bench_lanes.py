@@ -4,19 +4,24 @@ Usage::
 
     .venv/bin/python benchmarks/bench_lanes.py [--repeats 3] [--searches 300] [--json PATH]
 
-The baseline is the kernel the lanes replaced, defined here: a ``prange`` over the cases,
-each integrated alone by ``harmonic_case`` (one case at a time per thread), the cases dealt
-round-robin to the threads as ``run_grid`` dealt them. Both run the
-same cases in the same run, round-robin after a warm-up (compilation), with 1 thread (as in
-``make test``) and 2 (the book); medians of ``--repeats`` engine times and their ratio.
-Every case's outputs must be bit-identical on both paths (checked; the run fails if not).
+The baselines are the kernels the lanes replaced, defined here: a ``prange`` over the cases,
+each integrated alone (one case at a time per thread) by ``harmonic_case`` (the cases dealt
+round-robin to the threads as ``run_grid`` dealt them), ``step_case`` or
+``physical_step_case``. Both run the same cases in the same run, round-robin after a warm-up
+(compilation), with 1 thread (as in ``make test``) and 2 (the book); medians of
+``--repeats`` engine times and their ratio. Every case's outputs must be bit-identical on
+both paths (checked; the run fails if not).
 
-Workloads (the listing model, ``thesis`` stick model, default numerics):
+Workloads (``thesis`` stick model, default numerics):
 
 - ``search``: the cases of the first ``--searches`` evaluations of chapter 6's frequency-
   domain search (sequential polling, the book's), 32 cases each; the search's designs reach
   the degenerate corner where many cases never settle (400 periods).
 - ``surface``: the 16 × 40 TR surface of ``optf`` (the listing's amplitudes × 0.5 … 20 Hz).
+- ``time search``: the velocity steps (26 cases each) of chapter 6's time-domain search of
+  the listing model (``optt``, the text's mass), every evaluation.
+- ``physical time search``: the same on the physical model (one mass, gravity, stops),
+  the first ``--searches`` evaluations of chapter 8's bounded time-domain search.
 """
 
 from __future__ import annotations
@@ -64,22 +69,71 @@ def one_case_at_a_time(table, amps, freqs, mode, steps, tol, lo, hi, consecutive
     return out
 
 
-def search_calls(n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """The (table, amplitudes, frequencies) of the first n evaluations of chapter 6's search."""
+@njit(parallel=True)
+def one_step_at_a_time(table, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end):
+    """The step kernel before the lanes: each case alone through ``step_case``."""
+    out = np.empty((z0s.shape[0], engine.N_STEP_OUT))
+    dummy = np.empty((4, 1))
+    record = z0s.shape[0] < 0  # False, as a run-time value
+    for c in prange(z0s.shape[0]):
+        r = engine.step_case(
+            table[c], mode, z0s[c], zd0s[c], vb, h, t_max, stop_at_stroke_end, record, dummy
+        )
+        engine._write_step(out, c, r)
+    return out
+
+
+@njit(parallel=True)
+def one_physical_step_at_a_time(table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end):
+    """The physical step kernel before the lanes: each case alone (``physical_step_case``)."""
+    out = np.empty((z0s.shape[0], engine.N_PSTEP_OUT))
+    dummy = np.empty((6, 1))
+    record = z0s.shape[0] < 0  # False, as a run-time value
+    for c in prange(z0s.shape[0]):
+        r = engine.physical_step_case(
+            table[c], q, z0s[c], zd0s[c], u0s[c], ud0s[c], h, t_max, stop_at_stroke_end, record,
+            dummy,
+        )  # fmt: skip
+        engine._write_physical_step(out, c, r)
+    return out
+
+
+def spied_calls(kernel: str, problem, n: int, **options) -> list[tuple]:
+    """The arguments of the engine's ``kernel`` in the first n evaluations of ``problem``'s
+    search (``design.optimize_design``), without the thread count."""
     calls = []
-    grid = engine.harmonic_grid
+    grid = getattr(engine, kernel)
 
     def spy(*args):
-        calls.append(args[:3])
+        if args[0].shape[0]:
+            calls.append(args[:-1])
         return grid(*args)
 
-    problem = chapter6_problem(params.load("optf").system, "frequency")
-    engine.harmonic_grid = spy
+    setattr(engine, kernel, spy)
     try:
-        objectives.optimize_design(problem, seed=0, max_nfev=n)
+        objectives.optimize_design(problem, seed=0, max_nfev=n, **options)
     finally:
-        engine.harmonic_grid = grid
+        setattr(engine, kernel, grid)
     return calls[:n]
+
+
+def search_calls(n: int) -> list[tuple]:
+    """The (table, amplitudes, frequencies) of the first n evaluations of chapter 6's search."""
+    problem = chapter6_problem(params.load("optf").system, "frequency")
+    return [call[:3] for call in spied_calls("harmonic_grid", problem, n)]
+
+
+def time_search_calls(n: int) -> list[tuple]:
+    """The step_grid calls of chapter 6's time-domain search (optt, the text's mass)."""
+    system = params.load("optt").with_alternative("mass_kg", "text").system
+    return spied_calls("step_grid", chapter6_problem(system, "time"), n)
+
+
+def physical_time_search_calls(n: int) -> list[tuple]:
+    """The physical_step_grid calls of chapter 8's bounded time-domain search."""
+    system = params.load("optt").with_alternative("mass_kg", "text").system
+    problem = chapter6_problem(system, "time", model="physical")
+    return spied_calls("physical_step_grid", problem, n, bounds=(0.2, 5.0))
 
 
 def surface_call() -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
@@ -97,7 +151,12 @@ def main() -> None:
     ap.add_argument("--searches", type=int, default=300)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args()
-    workloads = {"search": search_calls(args.searches), "surface": surface_call()}
+    workloads = {
+        "search": ("harmonic", search_calls(args.searches)),
+        "surface": ("harmonic", surface_call()),
+        "time search": ("step", time_search_calls(2000)),
+        "physical time search": ("physical step", physical_time_search_calls(args.searches)),
+    }
     current = {"path": PATHS[0]}
 
     @contextlib.contextmanager
@@ -105,29 +164,41 @@ def main() -> None:
         current["path"] = path
         yield
 
-    def load(calls, threads):
+    def harmonic(call, threads):
+        table, amps, freqs = call
+        common = (table, amps, freqs, engine.MODE_THESIS, *NUMERICS, False)
+        if current["path"] == "lanes":
+            return engine.harmonic_grid(*common, threads)
+        # Dealt round-robin to the threads' blocks, as run_grid did for it.
+        order = np.argsort(np.arange(amps.size) % threads, kind="stable")
+        dealt = one_case_at_a_time(table[order], amps[order], freqs[order], *common[3:])
+        out = np.empty_like(dealt)
+        out[order] = dealt
+        return out
+
+    def step(call, threads):
+        if current["path"] == "lanes":
+            return engine.step_grid(*call, threads)
+        return one_step_at_a_time(*call[:8])
+
+    def physical_step(call, threads):
+        if current["path"] == "lanes":
+            return engine.physical_step_grid(*call, threads)
+        return one_physical_step_at_a_time(*call[:9])
+
+    kernels = {"harmonic": harmonic, "step": step, "physical step": physical_step}
+
+    def load(kind, calls, threads):
         def run():
             numba.set_num_threads(threads)
-            outs = []
-            for table, amps, freqs in calls:
-                common = (table, amps, freqs, engine.MODE_THESIS, *NUMERICS, False)
-                if current["path"] == "lanes":
-                    outs.append(engine.harmonic_grid(*common, threads))
-                else:
-                    # Dealt round-robin to the threads' blocks, as run_grid did for it.
-                    order = np.argsort(np.arange(amps.size) % threads, kind="stable")
-                    dealt = one_case_at_a_time(table[order], amps[order], freqs[order], *common[3:])
-                    out = np.empty_like(dealt)
-                    out[order] = dealt
-                    outs.append(out)
-            return np.vstack(outs)
+            return np.vstack([kernels[kind](call, threads) for call in calls])
 
         return run
 
     threads = [t for t in (1, 2) if t <= numba.config.NUMBA_NUM_THREADS]
     loads = {
-        f"{name}, {t} thread{'s' if t > 1 else ''}": load(calls, t)
-        for name, calls in workloads.items()
+        f"{name}, {t} thread{'s' if t > 1 else ''}": load(kind, calls, t)
+        for name, (kind, calls) in workloads.items()
         for t in threads
     }
     results, medians = round_robin(loads, PATHS, on_path, args.repeats)
@@ -136,7 +207,10 @@ def main() -> None:
     for key in loads:
         base, ours = (results[(key, p)] for p in PATHS)
         same = bool(np.array_equal(base, ours, equal_nan=True))
-        steps = float(ours[:, engine.OUT_PERIODS].sum()) * NUMERICS[0]
+        if ours.shape[1] == engine.N_OUT:
+            steps = float(ours[:, engine.OUT_PERIODS].sum()) * NUMERICS[0]
+        else:  # a step response: four force evaluations a step
+            steps = float(ours[:, engine.STEP_EVALS].sum()) / 4.0
         med = medians[key]
         ratio = med["lanes"] / med[PATHS[0]]
         rows[key] = {

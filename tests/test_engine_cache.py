@@ -152,7 +152,8 @@ def test_separately_compiled_functions_get_no_literal_arguments():
                 targets = node.targets if isinstance(node, ast.Assign) else [node.target]
                 if isinstance(value, ast.Constant) and isinstance(value.value, int):
                     constants.update(t.id for t in targets if isinstance(t, ast.Name))
-    assert {"_advance", "_phys_rk4", "harmonic_case", "_harmonic_lanes", "_integrate"} <= separate
+    assert {"_advance", "_phys_rk4", "harmonic_case", "_harmonic_lanes", "_step_lanes"} <= separate
+    assert "_integrate" in separate
     assert "MODE_THESIS" in constants
     literal = []
     for function in compiled:
@@ -166,6 +167,7 @@ def test_separately_compiled_functions_get_no_literal_arguments():
                     literal.append(f"{function.name}:{call.lineno}: {ast.unparse(call)[:60]}")
     # The literals kept on purpose (see harmonic_grid): the stick model, one compiled copy of
     # the lanes per model, whose stages are faster without the other model's branch.
-    kept = [s for s in literal if s.startswith("harmonic_grid:")]
-    assert len(kept) == 2 and all("_harmonic_lanes(" in s for s in kept), kept
+    kept = [s for s in literal if s.split(":")[0] in ("harmonic_grid", "step_grid")]
+    lanes = {"harmonic_grid": "_harmonic_lanes(", "step_grid": "_step_lanes("}
+    assert len(kept) == 4 and all(lanes[s.split(":")[0]] in s for s in kept), kept
     assert not [s for s in literal if s not in kept], "\n".join(literal)

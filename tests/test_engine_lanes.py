@@ -1,5 +1,6 @@
-"""The lanes of ``harmonic_grid`` (several cases advanced together, issue #15) give every case
-the result ``harmonic_case`` gives it alone, to the bit, in every branch of the engine."""
+"""The lanes of ``harmonic_grid`` and ``step_grid`` (several cases advanced together, issue
+#15) give every case the result ``harmonic_case`` or ``step_case`` gives it alone, to the bit,
+in every branch of the engine."""
 
 from __future__ import annotations
 
@@ -99,3 +100,194 @@ def test_an_empty_grid_gives_no_rows():
         np.zeros((0, 15)), np.zeros(0), np.zeros(0), 0, 10, 1e-3, 3, 10, 2, False, 2
     )
     assert out.shape == (0, engine.N_OUT)
+
+
+# --- the lanes of step_grid --------------------------------------------------------------------
+
+#: Step (s) of the step responses.
+STEP_H = 2e-4
+
+
+def _step_cases(n_designs: int = 10, seed: int = 5):
+    """Designs around optt (some without damping, spring or friction; some with the stop
+    within reach, some with a small air column) from several initial states: strokes that
+    end, that reach the stop, that exhaust the air, that start at rest or extending."""
+    rng = np.random.default_rng(seed)
+    row = params.load("optt").system.as_table(1)[0]
+    z0, zd0 = np.meshgrid([0.0, 0.05, 0.15], [-1.0, 0.0, 0.3, 2.0, 6.0])
+    rows = []
+    for d in range(n_designs):
+        p = row.copy()
+        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
+            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
+        p[I_V0] *= rng.uniform(0.3, 2.5) if d % 4 else 0.15
+        if d % 3 == 0:
+            p[I_ZC] *= 0.3
+        rows.append(np.tile(p, (z0.size, 1)))
+    reps = len(rows)
+    return np.vstack(rows), np.tile(z0.ravel(), reps), np.tile(zd0.ravel(), reps)
+
+
+def _steps_alone(table, z0s, zd0s, vb, t_max, mode, stop):
+    return np.array(
+        [
+            engine.step_case(
+                table[c], mode, z0s[c], zd0s[c], vb, STEP_H, t_max, stop, False, np.empty((4, 1))
+            )
+            for c in range(z0s.size)
+        ],
+        dtype=float,
+    )
+
+
+@pytest.mark.parametrize("mode", [engine.MODE_THESIS, engine.MODE_KARNOPP])
+@pytest.mark.parametrize(("vb", "t_max", "stop"), [(0.0, 0.5, True), (0.4, 0.08, False)])
+def test_step_lanes_give_each_case_its_own_result_to_the_bit(mode, vb, t_max, stop):
+    table, z0s, zd0s = _step_cases()
+    alone = _steps_alone(table, z0s, zd0s, vb, t_max, mode, stop)
+    recs = np.zeros((z0s.size, 4, 1))
+    out = engine.step_grid(table, z0s, zd0s, vb, STEP_H, t_max, mode, stop, False, recs, 3)
+    status = out[:, engine.STEP_STATUS]
+    # The cases cover the branches: strokes that end and that do not (at rest, extending,
+    # or cut at t_max), the stop's edge reached, the air exhausted.
+    assert out[:, engine.STEP_ENDED].min() == 0.0 < out[:, engine.STEP_ENDED].max()
+    assert (out[:, engine.STEP_MAX_TRAVEL] >= table[:, I_ZC]).any()
+    assert (status == engine.STATUS_AIR_EXHAUSTED).any() and (status == engine.STATUS_OK).any()
+    np.testing.assert_array_equal(out, alone)
+    for threads in (1, 2, z0s.size + 5):
+        again = engine.step_grid(
+            table, z0s, zd0s, vb, STEP_H, t_max, mode, stop, False, recs, threads
+        )
+        np.testing.assert_array_equal(again, out)
+
+
+def test_recorded_steps_are_the_cases_alone_and_the_lanes_rows():
+    table, z0s, zd0s = _step_cases(n_designs=2)
+    t_max = 0.05
+    m = int(np.ceil(t_max / STEP_H)) + 2
+    recs = np.zeros((z0s.size, 4, m))
+    out = engine.step_grid(
+        table, z0s, zd0s, 0.0, STEP_H, t_max, engine.MODE_THESIS, False, True, recs, 2
+    )
+    lanes = engine.step_grid(
+        table,
+        z0s,
+        zd0s,
+        0.0,
+        STEP_H,
+        t_max,
+        engine.MODE_THESIS,
+        False,
+        False,
+        np.zeros((z0s.size, 4, 1)),
+        2,
+    )
+    np.testing.assert_array_equal(out, lanes)
+    for c in range(z0s.size):
+        rec = np.zeros((4, m))
+        alone = engine.step_case(
+            table[c], engine.MODE_THESIS, z0s[c], zd0s[c], 0.0, STEP_H, t_max, False, True, rec
+        )
+        np.testing.assert_array_equal(out[c], np.array(alone, dtype=float))
+        np.testing.assert_array_equal(recs[c], rec)
+
+
+def test_an_empty_step_grid_gives_no_rows():
+    empty = np.zeros(0)
+    out = engine.step_grid(
+        np.zeros((0, 15)), empty, empty, 0.0, STEP_H, 0.1, 0, True, False, np.zeros((0, 4, 1)), 2
+    )
+    assert out.shape == (0, engine.N_STEP_OUT)
+
+
+# --- the lanes of physical_step_grid -----------------------------------------------------------
+
+
+def _physical_step_cases(two: bool, n_designs: int = 8, seed: int = 7):
+    """Designs around optt on the physical model (one mass or two), from the static
+    equilibrium and off it, at rest and at velocities up to 8 m/s: strokes that end, that hit
+    the travel stops (the contact's sub-steps), that stick, that lift the wheel."""
+    from suspension_lib.model import physical
+
+    rng = np.random.default_rng(seed)
+    system = params.load("optt").system
+    phys = physical.load_physical()
+    q = physical.physical_vector(phys, two_dof=two)
+    sag = physical.static_sag_m(system, phys)
+    u_s = physical.static_tyre_deflection_m(system, phys) if two else 0.0
+    row = system.as_table(1)[0]
+    z0, zd0 = np.meshgrid([sag, 0.5 * sag, sag + 0.05], [-1.5, 0.0, 0.5, 3.0, 8.0])
+    rows = []
+    for d in range(n_designs):
+        p = row.copy()
+        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
+            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
+        p[I_V0] *= rng.uniform(0.9, 2.5)
+        if d % 3 == 0:
+            p[I_ZC] *= 0.3
+        rows.append(np.tile(p, (z0.size, 1)))
+    reps = len(rows)
+    z0s, zd0s = np.tile(z0.ravel(), reps), np.tile(zd0.ravel(), reps)
+    return np.vstack(rows), q, z0s, zd0s, np.full(z0s.size, u_s), np.zeros(z0s.size)
+
+
+@pytest.mark.parametrize("two", [False, True])
+@pytest.mark.parametrize(("t_max", "stop"), [(0.5, True), (0.06, False)])
+def test_physical_step_lanes_give_each_case_its_own_result_to_the_bit(two, t_max, stop):
+    table, q, z0s, zd0s, u0s, ud0s = _physical_step_cases(two)
+    h = STEP_H
+    alone = np.array(
+        [
+            engine.physical_step_case(
+                table[c],
+                q,
+                z0s[c],
+                zd0s[c],
+                u0s[c],
+                ud0s[c],
+                h,
+                t_max,
+                stop,
+                False,
+                np.empty((6, 1)),
+            )  # fmt: skip
+            for c in range(z0s.size)
+        ],
+        dtype=float,
+    )
+    recs = np.zeros((z0s.size, 6, 1))
+    out = engine.physical_step_grid(table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop, False, recs, 3)
+    # The cases cover the branches: strokes that end and that do not, travel stops touched
+    # (far more evaluations than four a step), the wheel off the ground (two masses).
+    ended = out[:, engine.STEP_ENDED]
+    assert ended.min() == 0.0 < ended.max()
+    assert (out[:, engine.STEP_MAX_TRAVEL] > table[:, engine.I_ZMAX]).any()
+    if two:
+        assert (out[:, engine.PSTEP_AIRBORNE] > 0.0).any()
+    np.testing.assert_array_equal(out[:, :6], alone[:, :6])
+    np.testing.assert_array_equal(out[:, engine.PSTEP_AIRBORNE :], alone[:, 6:])
+    for threads in (1, 2, z0s.size + 5):
+        again = engine.physical_step_grid(
+            table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop, False, recs, threads
+        )
+        np.testing.assert_array_equal(again, out)
+
+
+def test_recorded_physical_steps_are_the_cases_alone_and_the_lanes_rows():
+    table, q, z0s, zd0s, u0s, ud0s = _physical_step_cases(True, n_designs=1)
+    t_max = 0.04
+    m = int(np.ceil(t_max / STEP_H)) + 2
+    recs = np.zeros((z0s.size, 6, m))
+    out = engine.physical_step_grid(
+        table, q, z0s, zd0s, u0s, ud0s, STEP_H, t_max, False, True, recs, 2
+    )
+    lanes = engine.physical_step_grid(
+        table, q, z0s, zd0s, u0s, ud0s, STEP_H, t_max, False, False, np.zeros((z0s.size, 6, 1)), 2
+    )
+    np.testing.assert_array_equal(out, lanes)
+    for c in range(z0s.size):
+        rec = np.zeros((6, m))
+        engine.physical_step_case(
+            table[c], q, z0s[c], zd0s[c], u0s[c], ud0s[c], STEP_H, t_max, False, True, rec
+        )
+        np.testing.assert_array_equal(recs[c], rec)

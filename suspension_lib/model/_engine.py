@@ -1380,6 +1380,55 @@ def _sampled_peak(fhist, evhist, nf):
     return peak
 
 
+@njit(inline=INLINE)
+def _stroke_step(
+    p, mode, run_mode, exc, base, t, h, start, state, ext, counter, fhist, evhist, nf, peak_extra
+):
+    """Phases 1 and 2 of :func:`step_case` after a step [t, t + h] of the compression stroke
+    from ``start`` to ``state`` (``ext[4]``: the largest |ẍ| at its events).
+
+    Phase 1, the stroke goes on: the force peaks of the step are collected (the sample at
+    its end into ``fhist``, ``evhist``; the events' right limits and the band corner into
+    ``peak_extra``). Phase 2, the stroke ends inside the step: its end is located. ``mode``
+    is the stick model of the branches (a literal in :func:`_step_lanes`), ``run_mode`` the
+    same as a run-time value for the separately compiled event location.
+
+    Returns (ended, nf, peak_extra, length, end): whether the stroke ended in the step, the
+    samples and extra peak so far, and where it ended (the step's length to it and the
+    state there).
+    """
+    mass = p[I_MASS]
+    band = p[I_BAND]
+    if ext[4] > 0.0:
+        peak_extra = max(peak_extra, mass * ext[4])
+    kink = False
+    if mode == MODE_THESIS and start[1] > band and state[1] <= band:
+        # ż enters the friction band: the force has a corner (a local maximum while the
+        # friction falls off) between the samples. Locate it like the stroke end.
+        kink = True
+        _len, corner = _velocity_crossing(
+            p, run_mode, exc, t, h, start, base, ext, bool(False), band, counter
+        )
+        peak_extra = max(peak_extra, abs(mass * corner[2]))
+    if state[1] > 0.0:
+        fhist[nf] = abs(mass * state[2])
+        evhist[nf] = ext[4] > 0.0 or kink
+        return False, nf + 1, peak_extra, h, state
+    length, end = _velocity_crossing(
+        p, run_mode, exc, t, h, start, base, ext, bool(False), 0.0, counter
+    )
+    return True, nf, max(peak_extra, abs(mass * end[2])), length, end
+
+
+@njit(inline=INLINE)
+def _stroke_result(fhist, evhist, nf, peak_extra, in_stroke, status, z0, zmax):
+    """Phase 3 of :func:`step_case`: the stroke's peak force (N) and largest travel (m)."""
+    peak = _sampled_peak(fhist, evhist, nf)
+    if not in_stroke and status == STATUS_OK:
+        zmax = z0
+    return max(peak, peak_extra), zmax
+
+
 @njit_cached()
 def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
     """Free response after a step: z(0) = z0, ż(0) = ż0, base at constant velocity v_b.
@@ -1417,7 +1466,6 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
         with :data:`STATUS_OK`).
     """
     mass = p[I_MASS]
-    band = p[I_BAND]
     exc = (0.0, 0.0, vb)
     base = (0.0, vb, 0.0, vb, 0.0, vb)  # the base velocity is constant
     state = _initial_state(p, mode, z0, zd0, vb)
@@ -1445,7 +1493,8 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
         start = state
         ext[4] = 0.0
         ext[5] = -1.0
-        state, ev, _sl = _advance(p, mode, exc, t, h, start, base, ext, bool(True))
+        # The extrema of the steps are not tracked: the stroke's travel is z at its end.
+        state, ev, _sl = _advance(p, mode, exc, t, h, start, base, ext, bool(False))
         evals += ev
         if ext[5] >= 0.0:
             # The air column is exhausted: stop the run at the event.
@@ -1457,31 +1506,14 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
             break
         if not in_stroke or ended:
             continue
-        # Phase 1: the stroke goes on; collect the force peaks of this step.
-        if ext[4] > 0.0:
-            peak_extra = max(peak_extra, mass * ext[4])
-        kink = False
-        if mode == MODE_THESIS and start[1] > band and state[1] <= band:
-            # ż enters the friction band: the force has a corner (a local maximum while the
-            # friction falls off) between the samples. Locate it like the stroke end.
-            kink = True
-            _len, corner = _velocity_crossing(
-                p, mode, exc, t, h, start, base, ext, bool(False), band, counter
-            )
-            peak_extra = max(peak_extra, abs(mass * corner[2]))
-        if state[1] > 0.0:
-            fhist[nf] = abs(mass * state[2])
-            evhist[nf] = ext[4] > 0.0 or kink
-            nf += 1
+        ended, nf, peak_extra, length, end = _stroke_step(
+            p, mode, mode, exc, base, t, h, start, state, ext, counter, fhist, evhist, nf,
+            peak_extra,
+        )  # fmt: skip
+        if not ended:
             continue
-        # Phase 2: the compression stroke ends inside this step.
-        length, end = _velocity_crossing(
-            p, mode, exc, t, h, start, base, ext, bool(True), 0.0, counter
-        )
         zmax = end[0]
         t_end = t + length
-        ended = True
-        peak_extra = max(peak_extra, abs(mass * end[2]))
         if stop_at_stroke_end:
             _record_sample(record, rec, ns, t_end, end[0], 0.0, -mass * end[2])
             ns += 1
@@ -1489,34 +1521,216 @@ def step_case(p, mode, z0, zd0, vb, h, t_max, stop_at_stroke_end, record, rec):
     if not (ended and stop_at_stroke_end) and status == STATUS_OK:
         _record_sample(record, rec, ns, nmax * h, state[0], state[1], -mass * state[2])
         ns += 1
-    # Phase 3: the peak force of the stroke.
-    peak = _sampled_peak(fhist, evhist, nf)
-    if not in_stroke and status == STATUS_OK:
-        zmax = z0
-    return max(peak, peak_extra), zmax, t_end, ended, evals + counter[0], ns, status, t_event
+    peak, zmax = _stroke_result(fhist, evhist, nf, peak_extra, in_stroke, status, z0, zmax)
+    return peak, zmax, t_end, ended, evals + counter[0], ns, status, t_event
+
+
+@njit(inline=INLINE)
+def _write_step(out, c, result):
+    """Row c of :func:`step_grid`'s output from a :func:`step_case` result tuple."""
+    pk, zm, te, ended, evals, ns, status, t_ev = result
+    out[c, STEP_PEAK_FORCE] = pk
+    out[c, STEP_MAX_TRAVEL] = zm
+    out[c, STEP_T_END] = te
+    out[c, STEP_ENDED] = 1.0 if ended else 0.0
+    out[c, STEP_EVALS] = evals
+    out[c, STEP_SAMPLES] = ns
+    out[c, STEP_STATUS] = status
+    out[c, STEP_EVENT_T] = t_ev
+
+
+@njit
+def _step_lanes(params, mode, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, first, stride, out):
+    """The cases ``first, first + stride, …`` of :func:`step_grid` (not recorded),
+    :data:`LANES` at a time, each to the bit as :func:`step_case` computes it alone.
+
+    As :func:`_harmonic_lanes`: a round advances every lane by one step, the RK4 stages of
+    the slipping lanes taken together (:func:`_rk4_stage_point`,
+    :func:`_rk4_stage_accumulate`); a lane whose step holds an event takes it again with
+    :func:`_advance`. The stroke's bookkeeping after the step is :func:`step_case`'s
+    (:func:`_stroke_step`, :func:`_stroke_result`); a finished case writes its row of
+    ``out`` and the lane takes the next case.
+    """
+    run_mode = np.int64(mode)
+    n = z0s.shape[0]
+    nmax = int(math.ceil(t_max / h - STEP_COUNT_SLACK))
+    exc = (0.0, 0.0, vb)
+    base = (0.0, vb, 0.0, vb, 0.0, vb)
+    fhist = np.empty((LANES, nmax + 1))
+    evhist = np.zeros((LANES, nmax + 1), dtype=np.bool_)
+    ext = np.zeros((LANES, 6))
+    counter = np.zeros((LANES, 1), dtype=np.int64)
+    case = np.full(LANES, -1, dtype=np.int64)
+    need = np.ones(LANES, dtype=np.bool_)
+    # Per lane (one column each): the state (z, ż, z̈, stop, stuck, s) and step_case's
+    # variables of the stroke; then this round's RK4 step.
+    lz, lzd, la, ls, lzex, lzc, peak_extra, zmax, t_end, t_event = np.zeros((10, LANES))
+    lstop, lstuck, in_stroke, ended, plain = np.zeros((5, LANES), dtype=np.bool_)
+    step_i, nf, ns, evals, status = np.zeros((5, LANES), dtype=np.int64)
+    hs, kz, kv, sz, sv, z1, zd1, a1, reach = np.zeros((9, LANES))
+    nxt = first
+    while True:
+        busy = False
+        for ln in range(LANES):
+            if need[ln]:
+                need[ln] = False
+                case[ln] = -1
+                if nxt < n:
+                    c = nxt
+                    nxt += stride
+                    p = params[c]
+                    case[ln] = c
+                    state = _initial_state(p, run_mode, z0s[c], zd0s[c], vb)
+                    lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln] = state
+                    lzex[ln] = air_exhaustion_travel(p)
+                    lzc[ln] = p[I_ZC]
+                    evals[ln] = 1
+                    counter[ln, 0] = 0
+                    status[ln] = STATUS_OK
+                    t_event[ln] = np.nan
+                    fhist[ln, 0] = abs(p[I_MASS] * la[ln])
+                    nf[ln] = 1
+                    peak_extra[ln] = 0.0
+                    ended[ln] = False
+                    in_stroke[ln] = zd0s[c] > 0.0
+                    zmax[ln] = z0s[c]
+                    t_end[ln] = 0.0
+                    ns[ln] = 0
+                    step_i[ln] = 0
+            if case[ln] >= 0:
+                busy = True
+        if not busy:
+            return
+        # The step of every slipping lane, the stages of all lanes together.
+        for ln in range(LANES):
+            plain[ln] = False
+            if case[ln] < 0 or lstuck[ln] or step_i[ln] >= nmax:
+                continue
+            t = step_i[ln] * h
+            hs[ln] = (t + h) - t
+            if hs[ln] > 0.0:
+                plain[ln] = True
+                kz[ln] = lzd[ln]
+                kv[ln] = la[ln]
+                sz[ln] = lzd[ln]
+                sv[ln] = la[ln]
+                reach[ln] = lz[ln]
+        for st in range(4):
+            for ln in range(LANES):
+                if not plain[ln]:
+                    continue
+                zz, vv = _rk4_stage_point(
+                    st, lz[ln], lzd[ln], hs[ln], kz[ln], kv[ln], sz[ln], sv[ln]
+                )
+                if zz > reach[ln]:
+                    reach[ln] = zz
+                acc = _accel_inline(params[case[ln]], mode, ls[ln], lstop[ln], zz, vv, 0.0, vb)
+                if st < 3:
+                    kz[ln], kv[ln], sz[ln], sv[ln] = _rk4_stage_accumulate(
+                        st, vv, acc, kz[ln], kv[ln], sz[ln], sv[ln]
+                    )
+                else:
+                    z1[ln] = zz
+                    zd1[ln] = vv
+                    a1[ln] = acc
+        # Each lane's step: the plain one taken, or the step again with its events; then
+        # step_case's bookkeeping of the stroke.
+        for ln in range(LANES):
+            c = case[ln]
+            if c < 0:
+                continue
+            p = params[c]
+            i = step_i[ln]
+            finished = i >= nmax
+            if not finished:
+                t = i * h
+                ns[ln] += 1  # the sample at t (not recorded)
+                start = (lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln])
+                ext[ln, 4] = 0.0
+                ext[ln, 5] = -1.0
+                if (
+                    plain[ln]
+                    and reach[ln] < lzex[ln]
+                    and not _slip_reversed(mode, ls[ln], zd1[ln])
+                    and not _stop_crossed(lstop[ln], lzc[ln], z1[ln])
+                ):
+                    state = (z1[ln], zd1[ln], a1[ln], lstop[ln], lstuck[ln], ls[ln])
+                    evals[ln] += 4
+                else:
+                    state, ev, _sl = _advance(
+                        p, run_mode, exc, t, h, start, base, ext[ln], bool(False)
+                    )
+                    evals[ln] += ev
+                lz[ln], lzd[ln], la[ln], lstop[ln], lstuck[ln], ls[ln] = state
+                step_i[ln] = i + 1
+                finished = i + 1 >= nmax
+                if ext[ln, 5] >= 0.0:
+                    # The air column is exhausted: stop the run at the event.
+                    status[ln] = STATUS_AIR_EXHAUSTED
+                    t_event[ln] = ext[ln, 5]
+                    zmax[ln] = state[0]
+                    ns[ln] += 1
+                    finished = True
+                elif in_stroke[ln] and not ended[ln]:
+                    done, nf[ln], peak_extra[ln], length, end = _stroke_step(
+                        p, mode, run_mode, exc, base, t, h, start, state, ext[ln], counter[ln],
+                        fhist[ln], evhist[ln], nf[ln], peak_extra[ln],
+                    )  # fmt: skip
+                    if done:
+                        ended[ln] = True
+                        zmax[ln] = end[0]
+                        t_end[ln] = t + length
+                        if stop_at_stroke_end:
+                            ns[ln] += 1
+                            finished = True
+            if not finished:
+                continue
+            if not (ended[ln] and stop_at_stroke_end) and status[ln] == STATUS_OK:
+                ns[ln] += 1
+            peak, zm = _stroke_result(
+                fhist[ln], evhist[ln], nf[ln], peak_extra[ln], in_stroke[ln], status[ln],
+                z0s[c], zmax[ln],
+            )  # fmt: skip
+            result = (
+                peak, zm, t_end[ln], ended[ln], evals[ln] + counter[ln, 0], ns[ln], status[ln],
+                t_event[ln],
+            )  # fmt: skip
+            _write_step(out, c, result)
+            need[ln] = True
 
 
 @njit_cached(parallel=True)
-def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record, recs):
+def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record, recs, threads):
     """Many step responses in parallel (one parameter vector and initial state per case).
 
     Returns an array of shape (n, N_STEP_OUT); with ``record`` the samples of case c are
-    written into ``recs[c]`` (shape (n, 4, m)).
+    written into ``recs[c]`` (shape (n, 4, m)), one case per thread iteration
+    (:func:`step_case`). Without, each of ``threads`` threads (as :func:`harmonic_grid`)
+    takes every ``threads``-th case and runs them :data:`LANES` at a time
+    (:func:`_step_lanes`), each case's row the one :func:`step_case` gives alone, to the bit.
     """
     n = z0s.shape[0]
     out = np.empty((n, N_STEP_OUT))
-    for c in prange(n):
-        pk, zm, te, ended, evals, ns, status, t_ev = step_case(
-            params[c], mode, z0s[c], zd0s[c], vb, h, t_max, stop_at_stroke_end, record, recs[c]
-        )
-        out[c, STEP_PEAK_FORCE] = pk
-        out[c, STEP_MAX_TRAVEL] = zm
-        out[c, STEP_T_END] = te
-        out[c, STEP_ENDED] = 1.0 if ended else 0.0
-        out[c, STEP_EVALS] = evals
-        out[c, STEP_SAMPLES] = ns
-        out[c, STEP_STATUS] = status
-        out[c, STEP_EVENT_T] = t_ev
+    if record:
+        for c in prange(n):
+            result = step_case(
+                params[c], mode, z0s[c], zd0s[c], vb, h, t_max, stop_at_stroke_end, record, recs[c]
+            )
+            _write_step(out, c, result)
+        return out
+    threads = min(threads, n)
+    for g in prange(threads):
+        # The stick model as a literal: one compiled copy of the lanes per model.
+        if mode == MODE_THESIS:
+            _step_lanes(
+                params, MODE_THESIS, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, np.int64(g),
+                np.int64(threads), out,
+            )  # fmt: skip
+        else:
+            _step_lanes(
+                params, MODE_KARNOPP, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, np.int64(g),
+                np.int64(threads), out,
+            )  # fmt: skip
     return out
 
 
@@ -1630,6 +1844,31 @@ def _phys_hold(p, q, z, u, ud, stop, air, ydd):
     return m * g - physical_non_friction_force(p, q, z, 0.0, stop) - m * xdd_u
 
 
+@njit(inline=INLINE)
+def _phys_stage_point(st, stuck, z, zd, u, ud, h, kz, kv, ku, kw, sz, sv, su, sw):
+    """Where stage ``st`` (0-3) of the physical model's RK4 step of length h evaluates its
+    accelerations: ``(z, ż, u, u̇)`` from the previous stage's slopes ``k*`` and the weighted
+    sums ``s*`` (the last "stage" is the step's end, ``y + h/6 Σ``; stuck, ż ends at 0)."""
+    if st < 3:
+        c = 0.5 * h if st < 2 else h
+        return z + c * kz, zd + c * kv, u + c * ku, ud + c * kw
+    return (
+        z + h / 6.0 * sz,
+        0.0 if stuck else zd + h / 6.0 * sv,
+        u + h / 6.0 * su,
+        ud + h / 6.0 * sw,
+    )
+
+
+@njit(inline=INLINE)
+def _phys_stage_accumulate(st, stuck, vv, ww, a, b, sz, sv, su, sw):
+    """The slopes and weighted sums after stage ``st`` (0-2) evaluated ``(ż, u̇, z̈, ü)``
+    (stuck, z stays: its slope is 0)."""
+    w = 2.0 if st < 2 else 1.0
+    kz = 0.0 if stuck else vv
+    return kz, a, ww, b, sz + w * kz, sv + w * a, su + w * ww, sw + w * b
+
+
 @njit
 def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     """One RK4 step of the physical model; the state and derivatives at its end.
@@ -1637,7 +1876,6 @@ def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     One mass: u = u̇ = ü = 0 throughout and the tyre never lifts off, so the u terms stay
     exactly zero and z, ż get the arithmetic of the two-mass steps.
     """
-    hh = 0.5 * h
     two = q[Q_TWO] > 0.5
     if not two:
         if stuck:
@@ -1648,7 +1886,8 @@ def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
         air = False
     # The stages run in a loop, so that the force kernel is compiled (inlined) once, on
     # (z, ż, u, u̇); stuck, z stays (k_z = 0) and ż ends at 0. The sums run in the order of
-    # the classical formula y + h/6·(k1 + 2 k2 + 2 k3 + k4).
+    # the classical formula y + h/6·(k1 + 2 k2 + 2 k3 + k4). The lanes of
+    # physical_step_grid take the same stages (_phys_stage_point, _phys_stage_accumulate).
     kz = 0.0 if stuck else zd
     kv = az
     ku = ud
@@ -1658,29 +1897,15 @@ def _phys_rk4(p, q, s, stop, stuck, air, z, zd, u, ud, az, au, h, ydd_m, ydd_e):
     a = az
     b = au
     for st in range(4):
-        c = hh if st < 2 else h
         bydd = ydd_m if st < 2 else ydd_e
-        if st < 3:
-            zz = z + c * kz
-            vv = zd + c * kv
-            uu = u + c * ku
-            ww = ud + c * kw
-        else:
-            zz = z + h / 6.0 * sz
-            vv = 0.0 if stuck else zd + h / 6.0 * sv
-            uu = u + h / 6.0 * su
-            ww = ud + h / 6.0 * sw
+        zz, vv, uu, ww = _phys_stage_point(
+            st, stuck, z, zd, u, ud, h, kz, kv, ku, kw, sz, sv, su, sw
+        )
         a, b = _phys_acc(p, q, s, stop, stuck, air, zz, vv, uu, ww, bydd)
         if st < 3:
-            w = 2.0 if st < 2 else 1.0
-            kz = 0.0 if stuck else vv
-            kv = a
-            ku = ww
-            kw = b
-            sz += w * kz
-            sv += w * kv
-            su += w * ku
-            sw += w * kw
+            kz, kv, ku, kw, sz, sv, su, sw = _phys_stage_accumulate(
+                st, stuck, vv, ww, a, b, sz, sv, su, sw
+            )
     if not two:
         return zz, vv, 0.0, 0.0, a, 0.0
     return zz, vv, uu, ww, a, b
@@ -1709,6 +1934,12 @@ def _phys_track(ext, z0, zd0, ud0, az0, au0, z1, zd1, ud1, az1, au1, yd0, ydd0, 
     )
     ext[0] = min(ext[0], lo)
     ext[1] = max(ext[1], hi)
+    _phys_track_z(ext, z0, zd0, z1, zd1, h)
+
+
+@njit(inline=INLINE)
+def _phys_track_z(ext, z0, zd0, z1, zd1, h):
+    """Running extrema of z (ext[2], ext[3]) on a segment."""
     lo, hi = _hermite_extrema(z0, zd0, z1, zd1, h)
     ext[2] = min(ext[2], lo)
     ext[3] = max(ext[3], hi)
@@ -2211,6 +2442,34 @@ def _phys_record(rec, ns, t, state, zd, m, g):
         rec[PSREC_UD, ns] = state[3]
 
 
+@njit(inline=INLINE)
+def _phys_stroke_end(p, q, exc, t, h, start, ext, hc, counter, two, stop_at_stroke_end, before):
+    """Where the compression stroke ends inside the step [t, t + h] from ``start`` (ż
+    falls to 0: bisection on the step's length), as :func:`physical_step_case` locates it.
+
+    With two masses and a run that stops there, the time off the ground and the smallest
+    tyre force become those up to the stroke's end (``before``: ext[4], ext[5] before the
+    step). Returns (length, the state at the end, evaluations); the bisection's are added to
+    ``counter[0]``.
+    """
+    length = _bisect_phys_stroke(0.0, h, (p, q, exc, t, start, ext, hc, counter))
+    end, evals, _sl = _phys_advance_call(
+        p, q, exc, t, length, start, 0.0, 0.0, ext, bool(False), hc
+    )
+    if two and stop_at_stroke_end:
+        # The run ends at the stroke's end: the wheel's time off the ground to there.
+        part = np.empty(6)
+        part[4] = 0.0
+        part[5] = np.inf
+        _e, ev, _sl = _phys_advance_call(
+            p, q, exc, t, length, start, 0.0, 0.0, part, bool(True), hc
+        )
+        evals += ev
+        ext[4] = before[0] + part[4]
+        ext[5] = min(before[1], part[5])
+    return length, end, evals
+
+
 @njit_cached()
 def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, record, rec):
     """Free response of the physical model from ``(z0, ż0, u0, u̇0)``, the road at rest.
@@ -2235,12 +2494,7 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
     evals = 1
     counter = np.zeros(1, dtype=np.int64)
     ext = np.empty(6)
-    ext[0] = np.inf
-    ext[1] = -np.inf
-    ext[2] = np.inf
-    ext[3] = -np.inf
-    ext[4] = 0.0
-    ext[5] = np.inf
+    _phys_step_ext(ext)
     nmax = int(math.ceil(t_max / h - STEP_COUNT_SLACK))
     peak = abs(m * (g - state[4] - state[5]))
     in_stroke = zd0 > 0.0
@@ -2255,7 +2509,7 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
         ns += 1
         start = state
         stroke = in_stroke and not ended
-        air_before, tyre_before = ext[4], ext[5]
+        before = (ext[4], ext[5])
         # Two masses: tracked throughout for the time off the ground (the extrema of z are
         # only read up to the stroke's end, so tracking them on does not change them).
         state, ev, _sl = _phys_advance(p, q, exc, t, h, start, 0.0, 0.0, ext, stroke or two, hc)
@@ -2265,22 +2519,10 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
         if state[1] > 0.0 and not state[7]:
             peak = max(peak, abs(m * (g - state[4] - state[5])))
             continue
-        length = _bisect_phys_stroke(0.0, h, (p, q, exc, t, start, ext, hc, counter))
-        end, ev, _sl = _phys_advance_call(
-            p, q, exc, t, length, start, 0.0, 0.0, ext, bool(False), hc
+        length, end, ev = _phys_stroke_end(
+            p, q, exc, t, h, start, ext, hc, counter, two, stop_at_stroke_end, before
         )
         evals += ev
-        if two and stop_at_stroke_end:
-            # The run ends at the stroke's end: the wheel's time off the ground to there.
-            part = np.empty(6)
-            part[4] = 0.0
-            part[5] = np.inf
-            _e, ev, _sl = _phys_advance_call(
-                p, q, exc, t, length, start, 0.0, 0.0, part, bool(True), hc
-            )
-            evals += ev
-            ext[4] = air_before + part[4]
-            ext[5] = min(tyre_before, part[5])
         peak = max(peak, abs(m * (g - end[4] - end[5])))
         t_end = t + length
         ended = True
@@ -2300,35 +2542,244 @@ def physical_step_case(p, q, z0, zd0, u0, ud0, h, t_max, stop_at_stroke_end, rec
     return peak, zmax, t_end, ended, evals + counter[0], ns, ext[4], min_tyre
 
 
+@njit(inline=INLINE)
+def _phys_step_ext(ext):
+    """The running values of a physical step response at its start: the extrema of ẋ_s
+    and z (none yet), the time off the ground (0) and the smallest tyre force (none yet)."""
+    ext[0] = np.inf
+    ext[1] = -np.inf
+    ext[2] = np.inf
+    ext[3] = -np.inf
+    ext[4] = 0.0
+    ext[5] = np.inf
+
+
+@njit(inline=INLINE)
+def _write_physical_step(out, c, result):
+    """Row c of :func:`physical_step_grid`'s output from a :func:`physical_step_case` tuple."""
+    pk, zm, te, ended, evals, ns, air, ftmin = result
+    out[c, STEP_PEAK_FORCE] = pk
+    out[c, STEP_MAX_TRAVEL] = zm
+    out[c, STEP_T_END] = te
+    out[c, STEP_ENDED] = 1.0 if ended else 0.0
+    out[c, STEP_EVALS] = evals
+    out[c, STEP_SAMPLES] = ns
+    out[c, STEP_STATUS] = STATUS_OK  # the travel stops end the stroke before V0/A
+    out[c, STEP_EVENT_T] = np.nan
+    out[c, PSTEP_AIRBORNE] = air
+    out[c, PSTEP_MIN_TYRE] = ftmin
+
+
+@njit
+def _phys_step_lanes(
+    params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end, first, stride, out
+):
+    """The cases ``first, first + stride, …`` of :func:`physical_step_grid` (not recorded),
+    :data:`LANES` at a time, each to the bit as :func:`physical_step_case` computes it alone.
+
+    As the listing's :func:`_step_lanes`: the RK4 stages of the slipping lanes are taken
+    together (:func:`_phys_stage_point`, :func:`_phys_stage_accumulate`: the operations of
+    :func:`_phys_rk4`, in its order); a step that touches a stop or holds an event (stuck,
+    ż through 0, the stop's edge, the tyre's contact) is taken again by
+    :func:`_phys_advance_call` from the same start. A plain step tracks only the extrema of
+    z (and the tyre's contact), the only ones a step response reads.
+    """
+    n = z0s.shape[0]
+    g = q[Q_G]
+    two = q[Q_TWO] > 0.5
+    nmax = int(math.ceil(t_max / h - STEP_COUNT_SLACK))
+    exc = (0.0, 0.0, 0.0)
+    ext = np.empty((LANES, 6))
+    counter = np.zeros((LANES, 1), dtype=np.int64)
+    case = np.full(LANES, -1, dtype=np.int64)
+    need = np.ones(LANES, dtype=np.bool_)
+    # Per lane (one column each): the state (z, ż, u, u̇, z̈, ü, stop, stuck, s, air) and
+    # physical_step_case's variables; then this round's RK4 step.
+    lz, lzd, lu, lud, laz, lau, ls, lhc, lzc, peak, zmax, t_end = np.zeros((12, LANES))
+    lstop, lstuck, lair, in_stroke, ended, plain = np.zeros((6, LANES), dtype=np.bool_)
+    step_i, ns, evals = np.zeros((3, LANES), dtype=np.int64)
+    hs, kz, kv, ku, kw, sz, sv, su, sw, z1, zd1, u1, ud1, a1, b1 = np.zeros((15, LANES))
+    nxt = first
+    while True:
+        busy = False
+        for ln in range(LANES):
+            if need[ln]:
+                need[ln] = False
+                case[ln] = -1
+                if nxt < n:
+                    c = nxt
+                    nxt += stride
+                    p = params[c]
+                    case[ln] = c
+                    state = _phys_initial(p, q, exc, z0s[c], zd0s[c], u0s[c], ud0s[c], 0.0)
+                    (
+                        lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                        ls[ln], lair[ln],
+                    ) = state  # fmt: skip
+                    lhc[ln] = _contact_step(p, q)
+                    lzc[ln] = p[I_ZC]
+                    evals[ln] = 1
+                    counter[ln, 0] = 0
+                    _phys_step_ext(ext[ln])
+                    peak[ln] = abs(p[I_MASS] * (g - laz[ln] - lau[ln]))
+                    in_stroke[ln] = zd0s[c] > 0.0
+                    ended[ln] = False
+                    zmax[ln] = z0s[c]
+                    t_end[ln] = 0.0
+                    ns[ln] = 0
+                    step_i[ln] = 0
+            if case[ln] >= 0:
+                busy = True
+        if not busy:
+            return
+        # The step of every slipping lane, the stages of all lanes together (one mass: the
+        # u terms zero, as in _phys_rk4).
+        for ln in range(LANES):
+            plain[ln] = False
+            if case[ln] < 0 or lstuck[ln] or step_i[ln] >= nmax:
+                continue
+            t = step_i[ln] * h
+            hs[ln] = (t + h) - t
+            if hs[ln] > 0.0:
+                plain[ln] = True
+                if not two:
+                    lu[ln] = 0.0
+                    lud[ln] = 0.0
+                    lau[ln] = 0.0
+                kz[ln] = lzd[ln]
+                kv[ln] = laz[ln]
+                ku[ln] = lud[ln]
+                kw[ln] = lau[ln]
+                sz[ln], sv[ln], su[ln], sw[ln] = kz[ln], kv[ln], ku[ln], kw[ln]
+        for st in range(4):
+            for ln in range(LANES):
+                if not plain[ln]:
+                    continue
+                zz, vv, uu, ww = _phys_stage_point(
+                    st, False, lz[ln], lzd[ln], lu[ln], lud[ln], hs[ln], kz[ln], kv[ln], ku[ln],
+                    kw[ln], sz[ln], sv[ln], su[ln], sw[ln],
+                )  # fmt: skip
+                air = lair[ln] and two
+                a, b = _phys_acc(
+                    params[case[ln]], q, ls[ln], lstop[ln], False, air, zz, vv, uu, ww, 0.0
+                )
+                if st < 3:
+                    kz[ln], kv[ln], ku[ln], kw[ln], sz[ln], sv[ln], su[ln], sw[ln] = (
+                        _phys_stage_accumulate(
+                            st, False, vv, ww, a, b, sz[ln], sv[ln], su[ln], sw[ln]
+                        )
+                    )
+                elif two:
+                    z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln] = zz, vv, uu, ww, a, b
+                else:
+                    z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln] = zz, vv, 0.0, 0.0, a, 0.0
+        # Each lane's step: the plain one taken, or the step again with its events; then
+        # physical_step_case's bookkeeping of the stroke.
+        for ln in range(LANES):
+            c = case[ln]
+            if c < 0:
+                continue
+            p = params[c]
+            m = p[I_MASS]
+            i = step_i[ln]
+            finished = i >= nmax
+            if not finished:
+                t = i * h
+                ns[ln] += 1  # the sample at t (not recorded)
+                start = (
+                    lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                    ls[ln], lair[ln],
+                )  # fmt: skip
+                stroke = in_stroke[ln] and not ended[ln]
+                before = (ext[ln, 4], ext[ln, 5])
+                track = stroke or two
+                ft = NO_EVENT
+                if plain[ln] and two:
+                    ft = _tyre_event(
+                        q, lu[ln], lud[ln], lau[ln], u1[ln], ud1[ln], b1[ln], lair[ln], hs[ln]
+                    )
+                if (
+                    plain[ln]
+                    and ft == NO_EVENT
+                    and ls[ln] * zd1[ln] > 0.0
+                    and not _stop_crossed(lstop[ln], lzc[ln], z1[ln])
+                    and not _phys_touches(p, lz[ln], lzd[ln], z1[ln], zd1[ln], hs[ln])
+                ):
+                    if track:
+                        _phys_track_z(ext[ln], lz[ln], lzd[ln], z1[ln], zd1[ln], hs[ln])
+                        if two:
+                            _tyre_track(q, ext[ln], lair[ln], hs[ln], u1[ln], ud1[ln])
+                    state = (
+                        z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln], lstop[ln], lstuck[ln],
+                        ls[ln], lair[ln],
+                    )  # fmt: skip
+                    evals[ln] += 4
+                else:
+                    state, ev, _sl = _phys_advance_call(
+                        p, q, exc, t, h, start, 0.0, 0.0, ext[ln], track, lhc[ln]
+                    )
+                    evals[ln] += ev
+                (
+                    lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                    ls[ln], lair[ln],
+                ) = state  # fmt: skip
+                step_i[ln] = i + 1
+                finished = i + 1 >= nmax
+                if stroke:
+                    if state[1] > 0.0 and not state[7]:
+                        peak[ln] = max(peak[ln], abs(m * (g - state[4] - state[5])))
+                    else:
+                        length, end, ev = _phys_stroke_end(
+                            p, q, exc, t, h, start, ext[ln], lhc[ln], counter[ln], two,
+                            stop_at_stroke_end, before,
+                        )  # fmt: skip
+                        evals[ln] += ev
+                        peak[ln] = max(peak[ln], abs(m * (g - end[4] - end[5])))
+                        t_end[ln] = t + length
+                        ended[ln] = True
+                        zmax[ln] = max(ext[ln, 3], end[0])
+                        if stop_at_stroke_end:
+                            ns[ln] += 1
+                            finished = True
+            if not finished:
+                continue
+            if not (ended[ln] and stop_at_stroke_end):
+                ns[ln] += 1
+            if in_stroke[ln] and not ended[ln]:
+                zmax[ln] = ext[ln, 3]
+            min_tyre = ext[ln, 5] if two else np.nan
+            result = (
+                peak[ln], zmax[ln], t_end[ln], ended[ln], evals[ln] + counter[ln, 0], ns[ln],
+                ext[ln, 4], min_tyre,
+            )  # fmt: skip
+            _write_physical_step(out, c, result)
+            need[ln] = True
+
+
 @njit_cached(parallel=True)
-def physical_step_grid(params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end, record, recs):
+def physical_step_grid(
+    params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end, record, recs, threads
+):
     """Many physical step responses in parallel; columns as :func:`step_grid` (STEP_*), then
     the time off the ground (PSTEP_AIRBORNE, s) and the smallest tyre force in contact
-    (PSTEP_MIN_TYRE, N)."""
+    (PSTEP_MIN_TYRE, N). Recorded, one case per thread iteration
+    (:func:`physical_step_case`); else each of ``threads`` threads takes every
+    ``threads``-th case, :data:`LANES` at a time (:func:`_phys_step_lanes`), each case's
+    row the one :func:`physical_step_case` gives alone, to the bit."""
     n = z0s.shape[0]
     out = np.empty((n, N_PSTEP_OUT))
-    for c in prange(n):
-        pk, zm, te, ended, evals, ns, air, ftmin = physical_step_case(
-            params[c],
-            q,
-            z0s[c],
-            zd0s[c],
-            u0s[c],
-            ud0s[c],
-            h,
-            t_max,
-            stop_at_stroke_end,
-            record,
-            recs[c],
-        )
-        out[c, STEP_PEAK_FORCE] = pk
-        out[c, STEP_MAX_TRAVEL] = zm
-        out[c, STEP_T_END] = te
-        out[c, STEP_ENDED] = 1.0 if ended else 0.0
-        out[c, STEP_EVALS] = evals
-        out[c, STEP_SAMPLES] = ns
-        out[c, STEP_STATUS] = STATUS_OK  # the travel stops end the stroke before V0/A
-        out[c, STEP_EVENT_T] = np.nan
-        out[c, PSTEP_AIRBORNE] = air
-        out[c, PSTEP_MIN_TYRE] = ftmin
+    if record:
+        for c in prange(n):
+            result = physical_step_case(
+                params[c], q, z0s[c], zd0s[c], u0s[c], ud0s[c], h, t_max, stop_at_stroke_end,
+                record, recs[c],
+            )  # fmt: skip
+            _write_physical_step(out, c, result)
+        return out
+    threads = min(threads, n)
+    for g in prange(threads):
+        _phys_step_lanes(
+            params, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_at_stroke_end, np.int64(g),
+            np.int64(threads), out,
+        )  # fmt: skip
     return out

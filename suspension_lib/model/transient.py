@@ -26,6 +26,7 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+import numba
 import numpy as np
 
 from suspension_lib.model import _engine as engine
@@ -477,7 +478,7 @@ def _run_steps(
     # Load (or compile) the kernel with an empty call first, so ``seconds`` is engine time.
     empty = np.zeros(0)
     engine.step_grid(
-        np.zeros((0, table.shape[1])), empty, empty, 0.0, h, t_max, mode, True, record, recs[:0]
+        np.zeros((0, table.shape[1])), empty, empty, 0.0, h, t_max, mode, True, record, recs[:0], 1
     )
     start = time.perf_counter()
     out = engine.step_grid(
@@ -491,6 +492,7 @@ def _run_steps(
         duration_s is None,
         record,
         recs,
+        numba.get_num_threads(),
     )
     return out, recs, time.perf_counter() - start
 
@@ -801,7 +803,7 @@ def _physical_steps(
     recs = np.zeros((n, engine.PSREC_UD + 1, m))
     empty = np.zeros(0)
     engine.physical_step_grid(
-        np.zeros((0, p.size)), q, empty, empty, empty, empty, h, t_max, True, record, recs[:0]
+        np.zeros((0, p.size)), q, empty, empty, empty, empty, h, t_max, True, record, recs[:0], 1
     )
     start = time.perf_counter()
     out = engine.physical_step_grid(
@@ -816,6 +818,7 @@ def _physical_steps(
         duration_s is None,
         record,
         recs,
+        numba.get_num_threads(),
     )
     seconds = time.perf_counter() - start
     travel = out[:, engine.STEP_MAX_TRAVEL].copy()
