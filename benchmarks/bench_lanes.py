@@ -3,6 +3,7 @@
 Usage::
 
     .venv/bin/python benchmarks/bench_lanes.py [--repeats 3] [--searches 300] [--json PATH]
+        [--only WORKLOAD ...]
 
 The baselines are the kernels the lanes replaced, defined here: a ``prange`` over the cases,
 each integrated alone (one case at a time per thread) by ``harmonic_case`` (the cases dealt
@@ -22,6 +23,9 @@ Workloads (``thesis`` stick model, default numerics):
   the listing model (``optt``, the text's mass), every evaluation.
 - ``physical time search``: the same on the physical model (one mass, gravity, stops),
   the first ``--searches`` evaluations of chapter 8's bounded time-domain search.
+- ``physical search``: the steady states of the first ``--searches`` evaluations of
+  chapter 8's bounded frequency-domain search of the physical model (one mass, the
+  engine's accelerated steady states, as the book runs it).
 """
 
 from __future__ import annotations
@@ -98,6 +102,22 @@ def one_physical_step_at_a_time(table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_a
     return out
 
 
+@njit(parallel=True)
+def one_physical_case_at_a_time(
+    table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate
+):
+    """The physical grid kernel before the lanes: each case alone (``physical_harmonic_case``,
+    the cases in one contiguous block per thread)."""
+    out = np.empty((amps.shape[0], engine.N_POUT))
+    for c in prange(amps.shape[0]):
+        r = engine.physical_harmonic_case(
+            table[c], q, z_s[c], u_s[c], amps[c], freqs[c], steps, tol, lo, hi, consecutive,
+            accelerate,
+        )  # fmt: skip
+        engine._write_physical_harmonic(out, c, r)
+    return out
+
+
 def spied_calls(kernel: str, problem, n: int, **options) -> list[tuple]:
     """The arguments of the engine's ``kernel`` in the first n evaluations of ``problem``'s
     search (``design.optimize_design``), without the thread count."""
@@ -136,6 +156,14 @@ def physical_time_search_calls(n: int) -> list[tuple]:
     return spied_calls("physical_step_grid", problem, n, bounds=(0.2, 5.0))
 
 
+def physical_search_calls(n: int) -> list[tuple]:
+    """The physical_harmonic_grid calls of chapter 8's bounded frequency-domain search."""
+    problem = chapter6_problem(
+        params.load("optf").system, "frequency", model="physical", accelerate=True
+    )
+    return spied_calls("physical_harmonic_grid", problem, n, bounds=(0.2, 5.0))
+
+
 def surface_call() -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     amps, freqs = np.meshgrid(indices.listing_amplitudes()[1], np.linspace(0.5, 20.0, 40))
     table = params.load("optf").system.as_table(amps.size)
@@ -143,6 +171,7 @@ def surface_call() -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
 
 
 PATHS = ("one case at a time", "lanes")
+WORKLOADS = ("search", "surface", "time search", "physical time search", "physical search")
 
 
 def main() -> None:
@@ -150,13 +179,19 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--searches", type=int, default=300)
     ap.add_argument("--json", type=Path)
+    ap.add_argument("--only", nargs="+", choices=WORKLOADS, help="these workloads only")
     args = ap.parse_args()
-    workloads = {
-        "search": ("harmonic", search_calls(args.searches)),
-        "surface": ("harmonic", surface_call()),
-        "time search": ("step", time_search_calls(2000)),
-        "physical time search": ("physical step", physical_time_search_calls(args.searches)),
+    calls = {
+        "search": lambda: ("harmonic", search_calls(args.searches)),
+        "surface": lambda: ("harmonic", surface_call()),
+        "time search": lambda: ("step", time_search_calls(2000)),
+        "physical time search": lambda: (
+            "physical step",
+            physical_time_search_calls(args.searches),
+        ),
+        "physical search": lambda: ("physical harmonic", physical_search_calls(args.searches)),
     }
+    workloads = {name: calls[name]() for name in args.only or WORKLOADS}
     current = {"path": PATHS[0]}
 
     @contextlib.contextmanager
@@ -186,7 +221,25 @@ def main() -> None:
             return engine.physical_step_grid(*call, threads)
         return one_physical_step_at_a_time(*call[:9])
 
-    kernels = {"harmonic": harmonic, "step": step, "physical step": physical_step}
+    def physical_harmonic(call, threads):
+        if current["path"] == "lanes":
+            return engine.physical_harmonic_grid(*call, threads)
+        # Dealt round-robin to the threads' blocks, as physical_run_grid dealt them.
+        table, q, z_s, u_s, amps, freqs, *numerics = call
+        order = np.argsort(np.arange(amps.size) % threads, kind="stable")
+        dealt = one_physical_case_at_a_time(
+            table[order], q, z_s[order], u_s[order], amps[order], freqs[order], *numerics
+        )
+        out = np.empty_like(dealt)
+        out[order] = dealt
+        return out
+
+    kernels = {
+        "harmonic": harmonic,
+        "step": step,
+        "physical step": physical_step,
+        "physical harmonic": physical_harmonic,
+    }
 
     def load(kind, calls, threads):
         def run():
@@ -201,16 +254,22 @@ def main() -> None:
         for name, (kind, calls) in workloads.items()
         for t in threads
     }
+    kinds = {
+        f"{name}, {t} thread{'s' if t > 1 else ''}": kind
+        for name, (kind, _calls) in workloads.items()
+        for t in threads
+    }
     results, medians = round_robin(loads, PATHS, on_path, args.repeats)
     rows = {}
     print(f"medians of {args.repeats} (engine seconds), round-robin after a warm-up:")
     for key in loads:
         base, ours = (results[(key, p)] for p in PATHS)
         same = bool(np.array_equal(base, ours, equal_nan=True))
-        if ours.shape[1] == engine.N_OUT:
+        if kinds[key] == "harmonic":
             steps = float(ours[:, engine.OUT_PERIODS].sum()) * NUMERICS[0]
-        else:  # a step response: four force evaluations a step
-            steps = float(ours[:, engine.STEP_EVALS].sum()) / 4.0
+        else:  # four force evaluations a step (sub-steps and event location included)
+            evals = {"step": engine.STEP_EVALS, "physical step": engine.STEP_EVALS}
+            steps = float(ours[:, evals.get(kinds[key], engine.POUT_EVALS)].sum()) / 4.0
         med = medians[key]
         ratio = med["lanes"] / med[PATHS[0]]
         rows[key] = {

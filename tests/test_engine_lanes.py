@@ -291,3 +291,67 @@ def test_recorded_physical_steps_are_the_cases_alone_and_the_lanes_rows():
             table[c], q, z0s[c], zd0s[c], u0s[c], ud0s[c], STEP_H, t_max, False, True, rec
         )
         np.testing.assert_array_equal(recs[c], rec)
+
+
+# --- the lanes of physical_harmonic_grid -------------------------------------------------------
+
+
+@pytest.mark.parametrize(("two", "accelerate"), [(False, False), (False, True), (True, False)])
+def test_physical_harmonic_lanes_give_each_case_its_own_result_to_the_bit(two, accelerate):
+    from suspension_lib.model import physical
+
+    rng = np.random.default_rng(11)
+    system = params.load("optf").system
+    phys = physical.load_physical()
+    q = physical.physical_vector(phys, two_dof=two)
+    row = system.as_table(1)[0]
+    amps, freqs = np.meshgrid([0.005, 0.03, 0.08], [0.7, 1.5, 3.0, 8.0, 16.0])
+    rows = []
+    for _ in range(6):
+        p = row.copy()
+        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
+            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0]) if i != I_K else rng.uniform(0.5, 2.0)
+        p[I_V0] *= rng.uniform(0.9, 2.5)
+        rows.append(np.tile(p, (amps.size, 1)))
+    table = np.vstack(rows)
+    amps, freqs = np.tile(amps.ravel(), len(rows)), np.tile(freqs.ravel(), len(rows))
+    n = amps.size
+    z_s = np.full(n, physical.static_sag_m(system, phys))
+    u_s = np.full(n, physical.static_tyre_deflection_m(system, phys) if two else 0.0)
+    steps, tol, lo, hi, consecutive = NUMERICS
+    alone = np.array(
+        [
+            engine.physical_harmonic_case(
+                table[c],
+                q,
+                z_s[c],
+                u_s[c],
+                amps[c],
+                freqs[c],
+                steps,
+                tol,
+                lo,
+                hi,
+                consecutive,
+                accelerate,
+            )  # fmt: skip
+            for c in range(n)
+        ],
+        dtype=float,
+    )
+    out = engine.physical_harmonic_grid(
+        table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate, 3
+    )
+    # The cases cover the branches: converged and capped, stuck, the travel stops touched,
+    # the wheel off the ground (two masses).
+    assert out[:, engine.POUT_CONVERGED].min() == 0.0 < out[:, engine.POUT_CONVERGED].max()
+    assert out[:, engine.POUT_STUCK].max() == 1.0
+    assert (out[:, engine.POUT_ZMAX] > table[:, engine.I_ZMAX]).any()
+    if two:
+        assert (out[:, engine.POUT_AIRBORNE] > 0.0).any()
+    np.testing.assert_array_equal(out, alone)
+    for threads in (1, 2, n + 5):
+        again = engine.physical_harmonic_grid(
+            table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate, threads
+        )
+        np.testing.assert_array_equal(again, out)

@@ -2245,6 +2245,87 @@ def _phys_initial(p, q, exc, z, zd, u, ud, ydd):
     return (z, zd, u, ud, az, au, stop, False, s, air)
 
 
+@njit(inline=INLINE)
+def _phys_harmonic_steps(p, q, freq, steps):
+    """RK4 steps per period of a physical harmonic case: ``steps``, or more with two masses
+    so that ω h of the wheel-hop mode stays within :data:`WHEEL_HOP_STEP`."""
+    if q[Q_TWO] > 0.5:
+        w_hop = math.sqrt((q[Q_KT] + p[I_K]) / q[Q_MU])
+        need = int(math.ceil((1.0 / freq) * w_hop / WHEEL_HOP_STEP))
+        if need > steps:
+            return need
+    return steps
+
+
+@njit(inline=INLINE)
+def _phys_harmonic_start(p, q, z_s, u_s, amp, omega, steps, tab):
+    """The road's acceleration at the stage times j·h/2 of one period into ``tab`` (length
+    ``2·steps + 1``), and the state at t = 0: the static equilibrium (z_s, u_s) with the
+    masses at rest while the road starts moving at ``Y ω``."""
+    for j in range(2 * steps + 1):
+        tab[j] = -amp * omega * omega * math.sin(math.pi * j / steps)
+    exc = (amp, omega, 0.0)
+    yd0 = amp * omega
+    if q[Q_TWO] > 0.5:
+        return _phys_initial(p, q, exc, z_s, 0.0, u_s, -yd0, tab[0])
+    return _phys_initial(p, q, exc, z_s, -yd0, 0.0, 0.0, tab[0])
+
+
+@njit(inline=INLINE)
+def _phys_period_end(
+    p, q, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate, done,
+    count, nh, hopeless, hz, hv, s0, state, ydd0,
+):  # fmt: skip
+    """The steady-state rule of :func:`physical_harmonic_case` after ``done`` periods (the
+    last from ``s0`` to ``state``), and ``accelerate``'s jump (one mass). Returns (action,
+    count, nh, hopeless, state, evaluations) as :func:`_period_end`."""
+    two = q[Q_TWO] > 0.5
+    err = max(abs(state[0] - s0[0]) / amp, abs(state[1] - s0[1]) / vscale)
+    if two:
+        err = max(err, abs(state[2] - s0[2]) / amp, abs(state[3] - s0[3]) / vscale)
+    if state[7] != s0[7] or state[9] != s0[9]:
+        err = np.inf
+    if err <= tolerance:
+        count += 1
+    else:
+        count = 0
+    if count >= consecutive and done >= min_periods:
+        return PERIOD_CONVERGED, count, nh, hopeless, state, 0
+    if accelerate:
+        if state[7] or s0[7] or not math.isfinite(err):
+            nh = 0
+            hopeless = 0
+        else:
+            action, zs, vs, nh, hopeless = _extrapolation_update(
+                hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
+                s0[0] / amp, s0[1] / vscale, state[0] / amp, state[1] / vscale,
+            )  # fmt: skip
+            if action == EXTRAPOLATE_GIVE_UP:
+                return PERIOD_GIVE_UP, count, nh, hopeless, state, 0
+            if action == EXTRAPOLATE_JUMP:
+                # One mass: the wheel is the road (u = u̇ = 0), slipping along ż.
+                z = zs * amp
+                zd = vs * vscale
+                stop = stop_engaged(p, z)
+                sgn = 1.0 if zd > 0.0 else -1.0
+                az, au = _phys_acc(p, q, sgn, stop, False, False, z, zd, 0.0, 0.0, ydd0)
+                state = (z, zd, 0.0, 0.0, az, au, stop, False, sgn, False)
+                return PERIOD_GO_ON, count, nh, hopeless, state, 1
+    return PERIOD_GO_ON, count, nh, hopeless, state, 0
+
+
+@njit(inline=INLINE)
+def _phys_harmonic_result(ext, q, vscale, amp, period, tolerance, slipped_any, done, conv, evals):
+    """The outputs of a physical run that completed ``done`` periods (see
+    :func:`physical_harmonic_case`)."""
+    tr = max(abs(ext[0]), abs(ext[1])) / vscale
+    rel = 0.5 * (ext[3] - ext[2])
+    stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
+    airborne = ext[4] / period
+    min_tyre = ext[5] if q[Q_TWO] > 0.5 else np.nan
+    return tr, rel, ext[2], ext[3], stuck_out, done, conv, evals, airborne, min_tyre
+
+
 @njit_cached()
 def physical_harmonic_case(
     p,
@@ -2276,22 +2357,12 @@ def physical_harmonic_case(
     omega = 2.0 * math.pi * freq
     period = 1.0 / freq
     two = q[Q_TWO] > 0.5
-    if two:
-        w_hop = math.sqrt((q[Q_KT] + p[I_K]) / q[Q_MU])
-        need = int(math.ceil(period * w_hop / WHEEL_HOP_STEP))
-        if need > steps:
-            steps = need
+    steps = _phys_harmonic_steps(p, q, freq, steps)
     h = period / steps
     hc = _contact_step(p, q)
     tab = np.empty(2 * steps + 1)
-    for j in range(2 * steps + 1):
-        tab[j] = -amp * omega * omega * math.sin(math.pi * j / steps)
+    state = _phys_harmonic_start(p, q, z_s, u_s, amp, omega, steps, tab)
     exc = (amp, omega, 0.0)
-    yd0 = amp * omega
-    if two:
-        state = _phys_initial(p, q, exc, z_s, 0.0, u_s, -yd0, tab[0])
-    else:
-        state = _phys_initial(p, q, exc, z_s, -yd0, 0.0, 0.0, tab[0])
     evals = 1
     ext = np.empty(6)
     count = 0
@@ -2306,19 +2377,10 @@ def physical_harmonic_case(
     hopeless = 0
     for k in range(max_periods):
         s0 = state
-        ext[0] = np.inf
-        ext[1] = -np.inf
-        ext[2] = np.inf
-        ext[3] = -np.inf
-        ext[4] = 0.0
+        track = _period_begin(ext, k, count, hopeless, consecutive, min_periods, max_periods)
         ext[5] = np.inf
         slipped_any = False
         t0 = k * period
-        track = (
-            (count + 1 >= consecutive and k + 1 >= min_periods)
-            or k == max_periods - 1
-            or hopeless >= GIVE_UP_ESTIMATES - 1
-        )
         for i in range(steps):
             state, ev, sl = _phys_advance(
                 p, q, exc, t0 + i * h, h, state, tab[2 * i + 1], tab[2 * i + 2], ext, track, hc
@@ -2327,44 +2389,261 @@ def physical_harmonic_case(
             if sl:
                 slipped_any = True
         done = k + 1
-        err = max(abs(state[0] - s0[0]) / amp, abs(state[1] - s0[1]) / vscale)
-        if two:
-            err = max(err, abs(state[2] - s0[2]) / amp, abs(state[3] - s0[3]) / vscale)
-        if state[7] != s0[7] or state[9] != s0[9]:
-            err = np.inf
-        if err <= tolerance:
-            count += 1
-        else:
-            count = 0
-        if count >= consecutive and done >= min_periods:
+        action, count, nh, hopeless, state, ev = _phys_period_end(
+            p, q, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate,
+            done, count, nh, hopeless, hz, hv, s0, state, tab[0],
+        )  # fmt: skip
+        evals += ev
+        if action == PERIOD_CONVERGED:
             converged = True
             break
-        if accelerate:
-            if state[7] or s0[7] or not math.isfinite(err):
-                nh = 0
-                hopeless = 0
-            else:
-                action, zs, vs, nh, hopeless = _extrapolation_update(
-                    hz, hv, nh, hopeless, count, err, tolerance, max_periods - done,
-                    s0[0] / amp, s0[1] / vscale, state[0] / amp, state[1] / vscale,
+        if action == PERIOD_GIVE_UP:
+            break
+    return _phys_harmonic_result(
+        ext, q, vscale, amp, period, tolerance, slipped_any, done, converged, evals
+    )
+
+
+@njit(inline=INLINE)
+def _write_physical_harmonic(out, c, result):
+    """Row c of :func:`physical_harmonic_grid`'s output from a case's result tuple."""
+    tr, rel, zmin, zmax, stuck, periods, conv, evals, air, ftmin = result
+    out[c, POUT_TR] = tr
+    out[c, POUT_REL_AMP] = rel
+    out[c, POUT_ZMIN] = zmin
+    out[c, POUT_ZMAX] = zmax
+    out[c, POUT_STUCK] = 1.0 if stuck else 0.0
+    out[c, POUT_PERIODS] = periods
+    out[c, POUT_CONVERGED] = 1.0 if conv else 0.0
+    out[c, POUT_EVALS] = evals
+    out[c, POUT_AIRBORNE] = air
+    out[c, POUT_MIN_TYRE] = ftmin
+
+
+@njit
+def _phys_harmonic_lanes(
+    params, q, z_s, u_s, amps, freqs, steps, tolerance, min_periods, max_periods, consecutive,
+    accelerate, first, stride, out,
+):  # fmt: skip
+    """The cases ``first, first + stride, …`` of :func:`physical_harmonic_grid`,
+    :data:`LANES` at a time, each to the bit as :func:`physical_harmonic_case` computes it
+    alone.
+
+    As the listing's :func:`_harmonic_lanes`: a round advances every lane by one step, the
+    RK4 stages of the slipping lanes taken together (:func:`_phys_stage_point`,
+    :func:`_phys_stage_accumulate`); a step that touches a travel stop or holds an event
+    (stuck, ż through 0, the stop's edge, the tyre's contact) is taken again by
+    :func:`_phys_advance_call` from the same start. The period bookkeeping is the case's
+    (:func:`_period_begin`, :func:`_phys_period_end`, :func:`_phys_harmonic_result`).
+    """
+    n = amps.shape[0]
+    two = q[Q_TWO] > 0.5
+    width = 1
+    for c in range(first, n, stride):
+        width = max(width, 2 * _phys_harmonic_steps(params[c], q, freqs[c], steps) + 1)
+    tab = np.empty((LANES, width))
+    ext = np.empty((LANES, 6))
+    hz = np.empty((LANES, 4))
+    hv = np.empty((LANES, 4))
+    case = np.full(LANES, -1, dtype=np.int64)
+    need = np.ones(LANES, dtype=np.bool_)
+    # Per lane (one column each): the state (z, ż, u, u̇, z̈, ü, stop, stuck, s, air), the
+    # excitation, the period's start s0 and the case's counters; then this round's step.
+    lz, lzd, lu, lud, laz, lau, ls, lamp, lomega, lperiod, lh, lhc, lzc = np.zeros((13, LANES))
+    s0z, s0zd, s0u, s0ud, s0az, s0au, s0s, hs = np.zeros((8, LANES))
+    lstop, lstuck, lair, s0stop, s0stuck, s0air, track, slipped_any, plain = np.zeros(
+        (9, LANES), dtype=np.bool_
+    )
+    lsteps, period_k, step_i, count, nh, hopeless, evals = np.zeros((7, LANES), dtype=np.int64)
+    kz, kv, ku, kw, sz, sv, su, sw, z1, zd1, u1, ud1, a1, b1 = np.zeros((14, LANES))
+    use_accel = accelerate and not two
+    nxt = first
+    while True:
+        busy = False
+        for ln in range(LANES):
+            if need[ln]:
+                need[ln] = False
+                case[ln] = -1
+                if nxt < n:
+                    c = nxt
+                    nxt += stride
+                    p = params[c]
+                    case[ln] = c
+                    amp = amps[c]
+                    freq = freqs[c]
+                    omega = 2.0 * math.pi * freq
+                    period = 1.0 / freq
+                    st_c = _phys_harmonic_steps(p, q, freq, steps)
+                    lsteps[ln] = st_c
+                    lamp[ln] = amp
+                    lomega[ln] = omega
+                    lperiod[ln] = period
+                    lh[ln] = period / st_c
+                    lhc[ln] = _contact_step(p, q)
+                    lzc[ln] = p[I_ZC]
+                    state = _phys_harmonic_start(p, q, z_s[c], u_s[c], amp, omega, st_c, tab[ln])
+                    (
+                        lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                        ls[ln], lair[ln],
+                    ) = state  # fmt: skip
+                    (
+                        s0z[ln], s0zd[ln], s0u[ln], s0ud[ln], s0az[ln], s0au[ln], s0stop[ln],
+                        s0stuck[ln], s0s[ln], s0air[ln],
+                    ) = state  # fmt: skip
+                    evals[ln] = 1
+                    count[ln] = 0
+                    nh[ln] = 0
+                    hopeless[ln] = 0
+                    period_k[ln] = 0
+                    step_i[ln] = 0
+                    slipped_any[ln] = False
+                    track[ln] = _period_begin(
+                        ext[ln], 0, 0, 0, consecutive, min_periods, max_periods
+                    )
+                    ext[ln, 5] = np.inf
+            if case[ln] >= 0:
+                busy = True
+        if not busy:
+            return
+        # The step of every slipping lane, the stages of all lanes together (one mass: the
+        # u terms zero, as in _phys_rk4).
+        for ln in range(LANES):
+            plain[ln] = False
+            if case[ln] < 0 or lstuck[ln]:
+                continue
+            t = period_k[ln] * lperiod[ln] + step_i[ln] * lh[ln]
+            hs[ln] = (t + lh[ln]) - t
+            if hs[ln] > 0.0:
+                plain[ln] = True
+                if not two:
+                    lu[ln] = 0.0
+                    lud[ln] = 0.0
+                    lau[ln] = 0.0
+                kz[ln] = lzd[ln]
+                kv[ln] = laz[ln]
+                ku[ln] = lud[ln]
+                kw[ln] = lau[ln]
+                sz[ln], sv[ln], su[ln], sw[ln] = kz[ln], kv[ln], ku[ln], kw[ln]
+        for st in range(4):
+            for ln in range(LANES):
+                if not plain[ln]:
+                    continue
+                zz, vv, uu, ww = _phys_stage_point(
+                    st, False, lz[ln], lzd[ln], lu[ln], lud[ln], hs[ln], kz[ln], kv[ln], ku[ln],
+                    kw[ln], sz[ln], sv[ln], su[ln], sw[ln],
                 )  # fmt: skip
-                if action == EXTRAPOLATE_GIVE_UP:
-                    break
-                if action == EXTRAPOLATE_JUMP:
-                    # One mass: the wheel is the road (u = u̇ = 0), slipping along ż.
-                    z = zs * amp
-                    zd = vs * vscale
-                    stop = stop_engaged(p, z)
-                    sgn = 1.0 if zd > 0.0 else -1.0
-                    az, au = _phys_acc(p, q, sgn, stop, False, False, z, zd, 0.0, 0.0, tab[0])
-                    evals += 1
-                    state = (z, zd, 0.0, 0.0, az, au, stop, False, sgn, False)
-    tr = max(abs(ext[0]), abs(ext[1])) / vscale
-    rel = 0.5 * (ext[3] - ext[2])
-    stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
-    airborne = ext[4] / period
-    min_tyre = ext[5] if two else np.nan
-    return tr, rel, ext[2], ext[3], stuck_out, done, converged, evals, airborne, min_tyre
+                air = lair[ln] and two
+                bydd = tab[ln, 2 * step_i[ln] + (1 if st < 2 else 2)]
+                a, b = _phys_acc(
+                    params[case[ln]], q, ls[ln], lstop[ln], False, air, zz, vv, uu, ww, bydd
+                )
+                if st < 3:
+                    kz[ln], kv[ln], ku[ln], kw[ln], sz[ln], sv[ln], su[ln], sw[ln] = (
+                        _phys_stage_accumulate(
+                            st, False, vv, ww, a, b, sz[ln], sv[ln], su[ln], sw[ln]
+                        )
+                    )
+                elif two:
+                    z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln] = zz, vv, uu, ww, a, b
+                else:
+                    z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln] = zz, vv, 0.0, 0.0, a, 0.0
+        # Each lane's step: the plain one taken, or the step again with its events; then the
+        # period's end as in physical_harmonic_case.
+        for ln in range(LANES):
+            c = case[ln]
+            if c < 0:
+                continue
+            p = params[c]
+            i = step_i[ln]
+            amp = lamp[ln]
+            omega = lomega[ln]
+            h = lh[ln]
+            t = period_k[ln] * lperiod[ln] + i * h
+            ydd_m = tab[ln, 2 * i + 1]
+            ydd_e = tab[ln, 2 * i + 2]
+            ft = NO_EVENT
+            if plain[ln] and two:
+                ft = _tyre_event(
+                    q, lu[ln], lud[ln], lau[ln], u1[ln], ud1[ln], b1[ln], lair[ln], hs[ln]
+                )
+            if (
+                plain[ln]
+                and ft == NO_EVENT
+                and ls[ln] * zd1[ln] > 0.0
+                and not _stop_crossed(lstop[ln], lzc[ln], z1[ln])
+                and not _phys_touches(p, lz[ln], lzd[ln], z1[ln], zd1[ln], hs[ln])
+            ):
+                if track[ln]:
+                    ydd0, yd0 = _base(amp, omega, 0.0, t)
+                    yd1 = _base(amp, omega, 0.0, t + h)[1]
+                    _phys_track(
+                        ext[ln], lz[ln], lzd[ln], lud[ln], laz[ln], lau[ln], z1[ln], zd1[ln],
+                        ud1[ln], a1[ln], b1[ln], yd0, ydd0, yd1, ydd_e, hs[ln],
+                    )  # fmt: skip
+                    if two:
+                        _tyre_track(q, ext[ln], lair[ln], hs[ln], u1[ln], ud1[ln])
+                lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln] = (
+                    z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln]
+                )  # fmt: skip
+                evals[ln] += 4
+                slipped_any[ln] = True
+            else:
+                state = (
+                    lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                    ls[ln], lair[ln],
+                )  # fmt: skip
+                state, ev, sl = _phys_advance_call(
+                    p, q, (amp, omega, 0.0), t, h, state, ydd_m, ydd_e, ext[ln], track[ln],
+                    lhc[ln],
+                )  # fmt: skip
+                (
+                    lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                    ls[ln], lair[ln],
+                ) = state  # fmt: skip
+                evals[ln] += ev
+                if sl:
+                    slipped_any[ln] = True
+            step_i[ln] = i + 1
+            if i + 1 < lsteps[ln]:
+                continue
+            done = period_k[ln] + 1
+            vscale = amp * omega
+            s0 = (
+                s0z[ln], s0zd[ln], s0u[ln], s0ud[ln], s0az[ln], s0au[ln], s0stop[ln], s0stuck[ln],
+                s0s[ln], s0air[ln],
+            )  # fmt: skip
+            state = (
+                lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                ls[ln], lair[ln],
+            )  # fmt: skip
+            action, count[ln], nh[ln], hopeless[ln], state, ev = _phys_period_end(
+                p, q, amp, vscale, tolerance, consecutive, min_periods, max_periods, use_accel,
+                done, count[ln], nh[ln], hopeless[ln], hz[ln], hv[ln], s0, state, tab[ln, 0],
+            )  # fmt: skip
+            (
+                lz[ln], lzd[ln], lu[ln], lud[ln], laz[ln], lau[ln], lstop[ln], lstuck[ln],
+                ls[ln], lair[ln],
+            ) = state  # fmt: skip
+            evals[ln] += ev
+            if action != PERIOD_GO_ON or done == max_periods:
+                result = _phys_harmonic_result(
+                    ext[ln], q, vscale, amp, lperiod[ln], tolerance, slipped_any[ln], done,
+                    action == PERIOD_CONVERGED, evals[ln],
+                )  # fmt: skip
+                _write_physical_harmonic(out, c, result)
+                need[ln] = True
+                continue
+            period_k[ln] = done
+            step_i[ln] = 0
+            (
+                s0z[ln], s0zd[ln], s0u[ln], s0ud[ln], s0az[ln], s0au[ln], s0stop[ln], s0stuck[ln],
+                s0s[ln], s0air[ln],
+            ) = state  # fmt: skip
+            slipped_any[ln] = False
+            track[ln] = _period_begin(
+                ext[ln], done, count[ln], hopeless[ln], consecutive, min_periods, max_periods
+            )
+            ext[ln, 5] = np.inf
 
 
 @njit_cached(parallel=True)
@@ -2380,40 +2659,25 @@ def physical_harmonic_grid(
     min_periods,
     max_periods,
     consecutive,
-    accelerate=False,
+    accelerate,
+    threads,
 ):
     """:func:`physical_harmonic_case` over many cases in parallel (one ``q`` for all).
 
-    ``z_s`` and ``u_s`` are per case (the sag follows the parameters). Returns an array of
-    shape (n, N_POUT), columns ``POUT_*``.
+    ``z_s`` and ``u_s`` are per case (the sag follows the parameters). Each of ``threads``
+    threads (as :func:`harmonic_grid`) takes every ``threads``-th case and runs them
+    :data:`LANES` at a time (:func:`_phys_harmonic_lanes`), each case's row the one
+    :func:`physical_harmonic_case` gives alone, to the bit. Returns an array of shape
+    (n, N_POUT), columns ``POUT_*``.
     """
     n = amps.shape[0]
     out = np.empty((n, N_POUT))
-    for c in prange(n):
-        tr, rel, zmin, zmax, stuck, periods, conv, evals, air, ftmin = physical_harmonic_case(
-            params[c],
-            q,
-            z_s[c],
-            u_s[c],
-            amps[c],
-            freqs[c],
-            steps,
-            tolerance,
-            min_periods,
-            max_periods,
-            consecutive,
-            accelerate,
-        )
-        out[c, POUT_TR] = tr
-        out[c, POUT_REL_AMP] = rel
-        out[c, POUT_ZMIN] = zmin
-        out[c, POUT_ZMAX] = zmax
-        out[c, POUT_STUCK] = 1.0 if stuck else 0.0
-        out[c, POUT_PERIODS] = periods
-        out[c, POUT_CONVERGED] = 1.0 if conv else 0.0
-        out[c, POUT_EVALS] = evals
-        out[c, POUT_AIRBORNE] = air
-        out[c, POUT_MIN_TYRE] = ftmin
+    threads = min(threads, n)
+    for g in prange(threads):
+        _phys_harmonic_lanes(
+            params, q, z_s, u_s, amps, freqs, steps, tolerance, min_periods, max_periods,
+            consecutive, accelerate, np.int64(g), np.int64(threads), out,
+        )  # fmt: skip
     return out
 
 

@@ -389,7 +389,7 @@ def _load_engine(q: np.ndarray | None = None) -> None:
         engine.harmonic_grid(np.zeros((0, N_KEYS)), empty, empty, 0, 1, 1.0, 1, 1, 1, False, 1)
     else:
         engine.physical_harmonic_grid(
-            np.zeros((0, N_KEYS)), q, empty, empty, empty, empty, 1, 1.0, 1, 1, 1, False
+            np.zeros((0, N_KEYS)), q, empty, empty, empty, empty, 1, 1.0, 1, 1, 1, False, 1
         )
     _ENGINE_LOADED.add(kernel)
 
@@ -706,26 +706,24 @@ def physical_run_grid(
     u_s = static_tyre_deflection_m(params, phys) if two else 0.0
     n = amps.size
     table = params.as_table(n)
-    order = np.argsort(np.arange(n) % numba.get_num_threads(), kind="stable")
     _load_engine(q)
     start = time.perf_counter()
-    dealt = engine.physical_harmonic_grid(
-        table[order],
+    out = engine.physical_harmonic_grid(
+        table,
         q,
         np.full(n, sag),
         np.full(n, u_s),
-        amps[order],
-        freqs[order],
+        amps,
+        freqs,
         num["steps_per_period"],
         num["tolerance"],
         num["min_periods"],
         num["max_periods"],
         num["consecutive"],
         num["accelerate"],
+        numba.get_num_threads(),
     )
     seconds = time.perf_counter() - start
-    out = np.empty_like(dealt)
-    out[order] = dealt
     return out, seconds, sag
 
 
