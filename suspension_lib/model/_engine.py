@@ -81,7 +81,16 @@ dependent operations, and two chains keep the processor busier than one. A step 
 is taken again, alone, by :func:`_advance`; the period bookkeeping is the one of
 :func:`harmonic_case` (:func:`_period_begin`, :func:`_period_end`, :func:`_harmonic_result`).
 Each case's result is the one :func:`harmonic_case` computes alone, to the bit
-(``tests/test_engine_lanes.py``).
+(``tests/test_engine_lanes.py``). The step responses (:func:`step_grid`, lanes
+:func:`_step_lanes`) and the physical model's grids (:func:`physical_harmonic_grid`,
+:func:`physical_step_grid`; :func:`_phys_harmonic_lanes`, :func:`_phys_step_lanes`) run in
+lanes the same way, their bookkeeping shared with the one-case functions
+(:func:`step_case`, :func:`physical_harmonic_case`, :func:`physical_step_case`), which the
+recorded step responses still use (one case per thread iteration). Measured on 1 thread
+(``benchmarks/results/lanes.txt``): 0.55 of the time of one case at a time on chapter 6's
+frequency search, 0.59 on its time-domain search, 0.66 on chapter 8's physical time-domain
+search, 0.88 on its physical frequency search (accelerated steady states: few periods per
+case, many of them tracked).
 """
 
 from __future__ import annotations
