@@ -15,6 +15,23 @@ from suspension_lib.model.forces import I_K, I_SEAL, I_TC, I_TE, I_THYD, I_V0, I
 NUMERICS = (40, 1e-3, 3, 60, 2)
 
 
+def _designs(row, n_designs, rng, v0_factor, zc_factor=1.0, spring_kept=False):
+    """``n_designs`` parameter rows around ``row``: the spring, damping and frictions each
+    scaled by 0, 0.3, 1 or 2 at random (the spring, when kept, by 0.5-2), V0 by
+    ``v0_factor(d)``, every third design's Z_c by ``zc_factor``."""
+    table = np.tile(row, (n_designs, 1))
+    for d, p in enumerate(table):
+        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
+            if spring_kept and i == I_K:
+                p[i] *= rng.uniform(0.5, 2.0)
+            else:
+                p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
+        p[I_V0] *= v0_factor(d)
+        if d % 3 == 0:
+            p[I_ZC] *= zc_factor
+    return table
+
+
 def _cases(n_designs: int = 12, seed: int = 3):
     """Designs around optf (some without damping, spring or friction; some with the stop
     within reach) over a grid of amplitudes and frequencies: stuck, slipping, converged,
@@ -22,17 +39,15 @@ def _cases(n_designs: int = 12, seed: int = 3):
     rng = np.random.default_rng(seed)
     row = params.load("optf").system.as_table(1)[0]
     amps, freqs = np.meshgrid([0.005, 0.03, 0.06], [0.7, 1.5, 3.0, 8.0])
-    rows = []
-    for d in range(n_designs):
-        p = row.copy()
-        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
-            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
-        p[I_V0] *= rng.uniform(0.9, 2.5)
-        if d % 3 == 0:
-            p[I_ZC] *= 0.2
-        rows.append(np.tile(p, (amps.size, 1)))
-    reps = len(rows)
-    return np.vstack(rows), np.tile(amps.ravel(), reps), np.tile(freqs.ravel(), reps)
+    designs = _designs(row, n_designs, rng, lambda d: rng.uniform(0.9, 2.5), zc_factor=0.2)
+    table = np.repeat(designs, amps.size, axis=0)
+    return table, np.tile(amps.ravel(), n_designs), np.tile(freqs.ravel(), n_designs)
+
+
+def _same_for_any_threads(grid, args, out):
+    """The threads (each a stride of the cases) do not change a case's result."""
+    for threads in (1, 2, out.shape[0] + 5):
+        np.testing.assert_array_equal(grid(*args, threads), out)
 
 
 @pytest.mark.parametrize("mode", [engine.MODE_THESIS, engine.MODE_KARNOPP])
@@ -69,12 +84,11 @@ def test_lanes_give_each_case_its_own_result_to_the_bit(mode, accelerate):
     assert out[:, engine.OUT_STUCK].max() == 1.0
     assert (out[:, engine.OUT_MAX_Z] >= table[:, I_ZC]).any()
     np.testing.assert_array_equal(out, alone)
-    # The threads (each a stride of the cases) do not change a case's result.
-    for threads in (1, 2, amps.size + 5):
-        again = engine.harmonic_grid(
-            table, amps, freqs, mode, steps, tol, lo, hi, consecutive, accelerate, threads
-        )
-        np.testing.assert_array_equal(again, out)
+    _same_for_any_threads(
+        engine.harmonic_grid,
+        (table, amps, freqs, mode, steps, tol, lo, hi, consecutive, accelerate),
+        out,
+    )
 
 
 def test_lanes_stop_at_the_air_exhaustion_as_one_case_does():
@@ -115,17 +129,11 @@ def _step_cases(n_designs: int = 10, seed: int = 5):
     rng = np.random.default_rng(seed)
     row = params.load("optt").system.as_table(1)[0]
     z0, zd0 = np.meshgrid([0.0, 0.05, 0.15], [-1.0, 0.0, 0.3, 2.0, 6.0])
-    rows = []
-    for d in range(n_designs):
-        p = row.copy()
-        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
-            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
-        p[I_V0] *= rng.uniform(0.3, 2.5) if d % 4 else 0.15
-        if d % 3 == 0:
-            p[I_ZC] *= 0.3
-        rows.append(np.tile(p, (z0.size, 1)))
-    reps = len(rows)
-    return np.vstack(rows), np.tile(z0.ravel(), reps), np.tile(zd0.ravel(), reps)
+    designs = _designs(
+        row, n_designs, rng, lambda d: rng.uniform(0.3, 2.5) if d % 4 else 0.15, zc_factor=0.3
+    )
+    table = np.repeat(designs, z0.size, axis=0)
+    return table, np.tile(z0.ravel(), n_designs), np.tile(zd0.ravel(), n_designs)
 
 
 def _steps_alone(table, z0s, zd0s, vb, t_max, mode, stop):
@@ -154,11 +162,9 @@ def test_step_lanes_give_each_case_its_own_result_to_the_bit(mode, vb, t_max, st
     assert (out[:, engine.STEP_MAX_TRAVEL] >= table[:, I_ZC]).any()
     assert (status == engine.STATUS_AIR_EXHAUSTED).any() and (status == engine.STATUS_OK).any()
     np.testing.assert_array_equal(out, alone)
-    for threads in (1, 2, z0s.size + 5):
-        again = engine.step_grid(
-            table, z0s, zd0s, vb, STEP_H, t_max, mode, stop, False, recs, threads
-        )
-        np.testing.assert_array_equal(again, out)
+    _same_for_any_threads(
+        engine.step_grid, (table, z0s, zd0s, vb, STEP_H, t_max, mode, stop, False, recs), out
+    )
 
 
 def test_recorded_steps_are_the_cases_alone_and_the_lanes_rows():
@@ -217,18 +223,10 @@ def _physical_step_cases(two: bool, n_designs: int = 8, seed: int = 7):
     u_s = physical.static_tyre_deflection_m(system, phys) if two else 0.0
     row = system.as_table(1)[0]
     z0, zd0 = np.meshgrid([sag, 0.5 * sag, sag + 0.05], [-1.5, 0.0, 0.5, 3.0, 8.0])
-    rows = []
-    for d in range(n_designs):
-        p = row.copy()
-        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
-            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0])
-        p[I_V0] *= rng.uniform(0.9, 2.5)
-        if d % 3 == 0:
-            p[I_ZC] *= 0.3
-        rows.append(np.tile(p, (z0.size, 1)))
-    reps = len(rows)
-    z0s, zd0s = np.tile(z0.ravel(), reps), np.tile(zd0.ravel(), reps)
-    return np.vstack(rows), q, z0s, zd0s, np.full(z0s.size, u_s), np.zeros(z0s.size)
+    designs = _designs(row, n_designs, rng, lambda d: rng.uniform(0.9, 2.5), zc_factor=0.3)
+    table = np.repeat(designs, z0.size, axis=0)
+    z0s, zd0s = np.tile(z0.ravel(), n_designs), np.tile(zd0.ravel(), n_designs)
+    return table, q, z0s, zd0s, np.full(z0s.size, u_s), np.zeros(z0s.size)
 
 
 @pytest.mark.parametrize("two", [False, True])
@@ -266,11 +264,11 @@ def test_physical_step_lanes_give_each_case_its_own_result_to_the_bit(two, t_max
         assert (out[:, engine.PSTEP_AIRBORNE] > 0.0).any()
     np.testing.assert_array_equal(out[:, :6], alone[:, :6])
     np.testing.assert_array_equal(out[:, engine.PSTEP_AIRBORNE :], alone[:, 6:])
-    for threads in (1, 2, z0s.size + 5):
-        again = engine.physical_step_grid(
-            table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop, False, recs, threads
-        )
-        np.testing.assert_array_equal(again, out)
+    _same_for_any_threads(
+        engine.physical_step_grid,
+        (table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop, False, recs),
+        out,
+    )
 
 
 def test_recorded_physical_steps_are_the_cases_alone_and_the_lanes_rows():
@@ -306,15 +304,9 @@ def test_physical_harmonic_lanes_give_each_case_its_own_result_to_the_bit(two, a
     q = physical.physical_vector(phys, two_dof=two)
     row = system.as_table(1)[0]
     amps, freqs = np.meshgrid([0.005, 0.03, 0.08], [0.7, 1.5, 3.0, 8.0, 16.0])
-    rows = []
-    for _ in range(6):
-        p = row.copy()
-        for i in (I_K, I_SEAL, I_TC, I_TE, I_THYD):
-            p[i] *= rng.choice([0.0, 0.3, 1.0, 2.0]) if i != I_K else rng.uniform(0.5, 2.0)
-        p[I_V0] *= rng.uniform(0.9, 2.5)
-        rows.append(np.tile(p, (amps.size, 1)))
-    table = np.vstack(rows)
-    amps, freqs = np.tile(amps.ravel(), len(rows)), np.tile(freqs.ravel(), len(rows))
+    designs = _designs(row, 6, rng, lambda d: rng.uniform(0.9, 2.5), spring_kept=True)
+    table = np.repeat(designs, amps.size, axis=0)
+    amps, freqs = np.tile(amps.ravel(), 6), np.tile(freqs.ravel(), 6)
     n = amps.size
     z_s = np.full(n, physical.static_sag_m(system, phys))
     u_s = np.full(n, physical.static_tyre_deflection_m(system, phys) if two else 0.0)
@@ -350,8 +342,5 @@ def test_physical_harmonic_lanes_give_each_case_its_own_result_to_the_bit(two, a
     if two:
         assert (out[:, engine.POUT_AIRBORNE] > 0.0).any()
     np.testing.assert_array_equal(out, alone)
-    for threads in (1, 2, n + 5):
-        again = engine.physical_harmonic_grid(
-            table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate, threads
-        )
-        np.testing.assert_array_equal(again, out)
+    args = (table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate)
+    _same_for_any_threads(engine.physical_harmonic_grid, args, out)
