@@ -777,6 +777,9 @@ def _extrapolation_update(hz, hv, nh, hopeless, count, err, tolerance, left, z0,
 #: (about 58 against 101 ns a step, one thread), on the chapter 6 search's cases and on the
 #: optf surface. On 16 cases that all run long, 2 to 8 lanes all took 57-62 ns a step; on the
 #: search (few cases run long in each call) 3 and 4 lanes took 1.4 and 1.2 times as long as 2.
+#: Each lanes function writes its stage loop out, on its own 1-D per-lane arrays: one shared
+#: helper on (4, LANES) work arrays (tried 2026-12-24) made the lanes no faster than one case
+#: at a time (ratio 0.90 on the search instead of 0.55), the stage values kept in memory.
 LANES: int = 2
 
 #: What :func:`_period_end` tells a harmonic case to do after a period.
