@@ -167,7 +167,6 @@ def test_separately_compiled_functions_get_no_literal_arguments():
                     literal.append(f"{function.name}:{call.lineno}: {ast.unparse(call)[:60]}")
     # The literals kept on purpose (see harmonic_grid): the stick model, one compiled copy of
     # the lanes per model, whose stages are faster without the other model's branch.
-    kept = [s for s in literal if s.split(":")[0] in ("harmonic_grid", "step_grid")]
-    lanes = {"harmonic_grid": "_harmonic_lanes(", "step_grid": "_step_lanes("}
-    assert len(kept) == 4 and all(lanes[s.split(":")[0]] in s for s in kept), kept
+    kept = [s for s in literal if s.startswith("harmonic_grid:")]
+    assert len(kept) == 2 and all("_harmonic_lanes(" in s for s in kept), kept
     assert not [s for s in literal if s not in kept], "\n".join(literal)

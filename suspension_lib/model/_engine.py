@@ -88,9 +88,11 @@ lanes the same way, their bookkeeping shared with the one-case functions
 (:func:`step_case`, :func:`physical_harmonic_case`, :func:`physical_step_case`), which the
 recorded step responses still use (one case per thread iteration). Measured on 1 thread
 (``benchmarks/results/lanes.txt``): 0.55 of the time of one case at a time on chapter 6's
-frequency search, 0.59 on its time-domain search, 0.66 on chapter 8's physical time-domain
+frequency search, 0.65 on its time-domain search, 0.66 on chapter 8's physical time-domain
 search, 0.88 on its physical frequency search (accelerated steady states: few periods per
-case, many of them tracked).
+case, many of them tracked). The step lanes take the stick model as a run-time value (one
+compiled copy): with it as a literal (two) their stages ran at 0.59 of one case at a time instead
+of 0.65, but the precompile of ``make test`` from an empty cache took 62 s instead of 53 s.
 """
 
 from __future__ import annotations
@@ -1732,17 +1734,10 @@ def step_grid(params, z0s, zd0s, vb, h, t_max, mode, stop_at_stroke_end, record,
         return out
     threads = min(threads, n)
     for g in prange(threads):
-        # The stick model as a literal: one compiled copy of the lanes per model.
-        if mode == MODE_THESIS:
-            _step_lanes(
-                params, MODE_THESIS, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, np.int64(g),
-                np.int64(threads), out,
-            )  # fmt: skip
-        else:
-            _step_lanes(
-                params, MODE_KARNOPP, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, np.int64(g),
-                np.int64(threads), out,
-            )  # fmt: skip
+        _step_lanes(
+            params, mode, z0s, zd0s, vb, h, t_max, stop_at_stroke_end, np.int64(g),
+            np.int64(threads), out,
+        )  # fmt: skip
     return out
 
 
