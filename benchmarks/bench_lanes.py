@@ -8,8 +8,9 @@ Usage::
 The baselines are the kernels the lanes replaced, defined here: a ``prange`` over the cases,
 each integrated alone (one case at a time per thread) by ``harmonic_case`` (the cases dealt
 round-robin to the threads as ``run_grid`` dealt them), ``step_case`` or
-``physical_step_case``. Both run the same cases in the same run, round-robin after a warm-up
-(compilation), with 1 thread (as in ``make test``) and 2 (the book); medians of
+``physical_step_case``, or for the physical harmonic runs (which have no one-case function)
+by the lanes with one case each. Both run the same cases in the same run, round-robin after
+a warm-up (compilation), with 1 thread (as in ``make test``) and 2 (the book); medians of
 ``--repeats`` engine times and their ratio. Every case's outputs must be bit-identical on
 both paths (checked; the run fails if not).
 
@@ -106,15 +107,18 @@ def one_physical_step_at_a_time(table, q, z0s, zd0s, u0s, ud0s, h, t_max, stop_a
 def one_physical_case_at_a_time(
     table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate
 ):
-    """The physical grid kernel before the lanes: each case alone (``physical_harmonic_case``,
-    the cases in one contiguous block per thread)."""
-    out = np.empty((amps.shape[0], engine.N_POUT))
-    for c in prange(amps.shape[0]):
-        r = engine.physical_harmonic_case(
-            table[c], q, z_s[c], u_s[c], amps[c], freqs[c], steps, tol, lo, hi, consecutive,
-            accelerate,
+    """Each case alone (the cases in one contiguous block per thread): the engine's lanes
+    given one case each (``first = c``, ``stride = n``), so that one lane is busy. The
+    one-case function the lanes replaced (``physical_harmonic_case``, measured against in
+    ``results/lanes.txt`` up to 3c2f72e) is gone from the engine: the library never ran a
+    physical harmonic case alone."""
+    n = amps.shape[0]
+    out = np.empty((n, engine.N_POUT))
+    for c in prange(n):
+        engine._phys_harmonic_lanes(
+            table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate,
+            np.int64(c), np.int64(n), out,
         )  # fmt: skip
-        engine._write_physical_harmonic(out, c, r)
     return out
 
 

@@ -1,6 +1,7 @@
 """The lanes of ``harmonic_grid`` and ``step_grid`` (several cases advanced together, issue
 #15) give every case the result ``harmonic_case`` or ``step_case`` gives it alone, to the bit,
-in every branch of the engine."""
+in every branch of the engine; those of ``physical_harmonic_grid``, which has no one-case
+function, the result the case gets run by itself."""
 
 from __future__ import annotations
 
@@ -311,26 +312,6 @@ def test_physical_harmonic_lanes_give_each_case_its_own_result_to_the_bit(two, a
     z_s = np.full(n, physical.static_sag_m(system, phys))
     u_s = np.full(n, physical.static_tyre_deflection_m(system, phys) if two else 0.0)
     steps, tol, lo, hi, consecutive = NUMERICS
-    alone = np.array(
-        [
-            engine.physical_harmonic_case(
-                table[c],
-                q,
-                z_s[c],
-                u_s[c],
-                amps[c],
-                freqs[c],
-                steps,
-                tol,
-                lo,
-                hi,
-                consecutive,
-                accelerate,
-            )  # fmt: skip
-            for c in range(n)
-        ],
-        dtype=float,
-    )
     out = engine.physical_harmonic_grid(
         table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate, 3
     )
@@ -341,6 +322,15 @@ def test_physical_harmonic_lanes_give_each_case_its_own_result_to_the_bit(two, a
     assert (out[:, engine.POUT_ZMAX] > table[:, engine.I_ZMAX]).any()
     if two:
         assert (out[:, engine.POUT_AIRBORNE] > 0.0).any()
-    np.testing.assert_array_equal(out, alone)
+    # The physical harmonic runs have no one-case function: a case run by itself (a grid of
+    # one case), or alone in its lanes (threads >= n, in _same_for_any_threads), is the
+    # reference.
+    for c in range(n):
+        one = slice(c, c + 1)
+        alone = engine.physical_harmonic_grid(
+            table[one], q, z_s[one], u_s[one], amps[one], freqs[one], steps, tol, lo, hi,
+            consecutive, accelerate, 1,
+        )  # fmt: skip
+        np.testing.assert_array_equal(alone[0], out[c])
     args = (table, q, z_s, u_s, amps, freqs, steps, tol, lo, hi, consecutive, accelerate)
     _same_for_any_threads(engine.physical_harmonic_grid, args, out)

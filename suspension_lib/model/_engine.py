@@ -85,8 +85,9 @@ Each case's result is the one :func:`harmonic_case` computes alone, to the bit
 :func:`_step_lanes`) and the physical model's grids (:func:`physical_harmonic_grid`,
 :func:`physical_step_grid`; :func:`_phys_harmonic_lanes`, :func:`_phys_step_lanes`) run in
 lanes the same way, their bookkeeping shared with the one-case functions
-(:func:`step_case`, :func:`physical_harmonic_case`, :func:`physical_step_case`), which the
-recorded step responses still use (one case per thread iteration). Measured on 1 thread
+(:func:`step_case`, :func:`physical_step_case`), which the recorded step responses still use
+(one case per thread iteration); the physical harmonic runs have no one-case function (none
+is recorded), a case alone in its lanes is the reference. Measured on 1 thread
 (``benchmarks/results/lanes.txt``): 0.55 of the time of one case at a time on chapter 6's
 frequency search, 0.65 on its time-domain search, 0.66 on chapter 8's physical time-domain
 search, 0.88 on its physical frequency search (accelerated steady states: few periods per
@@ -2283,7 +2284,7 @@ def _phys_period_end(
     p, q, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate, done,
     count, nh, hopeless, hz, hv, s0, state, ydd0,
 ):  # fmt: skip
-    """The steady-state rule of :func:`physical_harmonic_case` after ``done`` periods (the
+    """The steady-state rule of :func:`physical_harmonic_grid` after ``done`` periods (the
     last from ``s0`` to ``state``), and ``accelerate``'s jump (one mass). Returns (action,
     count, nh, hopeless, state, evaluations) as :func:`_period_end`."""
     two = q[Q_TWO] > 0.5
@@ -2324,91 +2325,13 @@ def _phys_period_end(
 @njit(inline=INLINE)
 def _phys_harmonic_result(ext, q, vscale, amp, period, tolerance, slipped_any, done, conv, evals):
     """The outputs of a physical run that completed ``done`` periods (see
-    :func:`physical_harmonic_case`)."""
+    :func:`physical_harmonic_grid`)."""
     tr = max(abs(ext[0]), abs(ext[1])) / vscale
     rel = 0.5 * (ext[3] - ext[2])
     stuck_out = (not slipped_any) or (ext[3] - ext[2]) <= tolerance * amp
     airborne = ext[4] / period
     min_tyre = ext[5] if q[Q_TWO] > 0.5 else np.nan
     return tr, rel, ext[2], ext[3], stuck_out, done, conv, evals, airborne, min_tyre
-
-
-@njit_cached()
-def physical_harmonic_case(
-    p,
-    q,
-    z_s,
-    u_s,
-    amp,
-    freq,
-    steps,
-    tolerance,
-    min_periods,
-    max_periods,
-    consecutive,
-    accelerate=False,
-):
-    """Steady-state response of the physical model to the road ``y = Y sin 2πft``.
-
-    Starts at the static equilibrium (z = z_s, u = u_s) with the masses at rest while the
-    road starts moving; steady state as :func:`harmonic_case` (on z, ż and, with two masses,
-    u, u̇, and the wheel's contact). ``accelerate`` as in :func:`harmonic_case` (one mass
-    only: the extrapolation is of the two-dimensional period map of z, ż; ignored with two
-    masses, which the caller refuses). Returns (TR, relative amplitude, z_min, z_max, stuck,
-    periods, converged, evaluations, airborne fraction, smallest tyre force); TR =
-    max|ẋ_s|/(Yω) over the last period, z absolute from full extension, the airborne
-    fraction the part of the last period the wheel was off the ground and the smallest tyre
-    force ``k_t u + c_t u̇`` at the ends of the last period's pieces in contact, N (0 and NaN
-    for one mass).
-    """
-    omega = 2.0 * math.pi * freq
-    period = 1.0 / freq
-    two = q[Q_TWO] > 0.5
-    steps = _phys_harmonic_steps(p, q, freq, steps)
-    h = period / steps
-    hc = _contact_step(p, q)
-    tab = np.empty(2 * steps + 1)
-    state = _phys_harmonic_start(p, q, z_s, u_s, amp, omega, steps, tab)
-    exc = (amp, omega, 0.0)
-    evals = 1
-    ext = np.empty(6)
-    count = 0
-    converged = False
-    done = 0
-    slipped_any = True
-    vscale = amp * omega
-    accelerate = accelerate and not two
-    hz = np.empty(4)  # period starts for the extrapolation, z/Y and ż/(Yω)
-    hv = np.empty(4)
-    nh = 0
-    hopeless = 0
-    for k in range(max_periods):
-        s0 = state
-        track = _period_begin(ext, k, count, hopeless, consecutive, min_periods, max_periods)
-        ext[5] = np.inf
-        slipped_any = False
-        t0 = k * period
-        for i in range(steps):
-            state, ev, sl = _phys_advance(
-                p, q, exc, t0 + i * h, h, state, tab[2 * i + 1], tab[2 * i + 2], ext, track, hc
-            )
-            evals += ev
-            if sl:
-                slipped_any = True
-        done = k + 1
-        action, count, nh, hopeless, state, ev = _phys_period_end(
-            p, q, amp, vscale, tolerance, consecutive, min_periods, max_periods, accelerate,
-            done, count, nh, hopeless, hz, hv, s0, state, tab[0],
-        )  # fmt: skip
-        evals += ev
-        if action == PERIOD_CONVERGED:
-            converged = True
-            break
-        if action == PERIOD_GIVE_UP:
-            break
-    return _phys_harmonic_result(
-        ext, q, vscale, amp, period, tolerance, slipped_any, done, converged, evals
-    )
 
 
 @njit(inline=INLINE)
@@ -2433,8 +2356,7 @@ def _phys_harmonic_lanes(
     accelerate, first, stride, out,
 ):  # fmt: skip
     """The cases ``first, first + stride, …`` of :func:`physical_harmonic_grid`,
-    :data:`LANES` at a time, each to the bit as :func:`physical_harmonic_case` computes it
-    alone.
+    :data:`LANES` at a time, each to the bit as it runs alone (no other lane busy).
 
     As the listing's :func:`_harmonic_lanes`: a round advances every lane by one step, the
     RK4 stages of the slipping lanes taken together (:func:`_phys_stage_point`,
@@ -2555,7 +2477,7 @@ def _phys_harmonic_lanes(
                 else:
                     z1[ln], zd1[ln], u1[ln], ud1[ln], a1[ln], b1[ln] = zz, vv, 0.0, 0.0, a, 0.0
         # Each lane's step: the plain one taken, or the step again with its events; then the
-        # period's end as in physical_harmonic_case.
+        # period's end (_phys_period_end).
         for ln in range(LANES):
             c = case[ln]
             if c < 0:
@@ -2669,13 +2591,26 @@ def physical_harmonic_grid(
     accelerate,
     threads,
 ):
-    """:func:`physical_harmonic_case` over many cases in parallel (one ``q`` for all).
+    """Steady-state responses of the physical model to the roads ``y = Y sin 2πft``, many
+    cases in parallel (one ``q`` for all; ``z_s`` and ``u_s`` per case: the sag follows the
+    parameters).
 
-    ``z_s`` and ``u_s`` are per case (the sag follows the parameters). Each of ``threads``
-    threads (as :func:`harmonic_grid`) takes every ``threads``-th case and runs them
-    :data:`LANES` at a time (:func:`_phys_harmonic_lanes`), each case's row the one
-    :func:`physical_harmonic_case` gives alone, to the bit. Returns an array of shape
-    (n, N_POUT), columns ``POUT_*``.
+    Each case starts at the static equilibrium (z = z_s, u = u_s) with the masses at rest
+    while the road starts moving, and runs period by period to the steady state of
+    :func:`harmonic_case` (on z, ż and, with two masses, u, u̇, and the wheel's contact;
+    :func:`_phys_period_end`). ``accelerate`` as in :func:`harmonic_case` (one mass only: the
+    extrapolation is of the two-dimensional period map of z, ż; ignored with two masses,
+    which the caller refuses). A case's row: TR = max|ẋ_s|/(Yω) over the last period, the
+    relative amplitude, z_min and z_max (absolute, from full extension), stuck, periods,
+    converged, evaluations, the airborne fraction (the part of the last period the wheel was
+    off the ground) and the smallest tyre force ``k_t u + c_t u̇`` at the ends of the last
+    period's pieces in contact, N (0 and NaN for one mass); an array of shape (n, N_POUT),
+    columns ``POUT_*``.
+
+    Each of ``threads`` threads (as :func:`harmonic_grid`) takes every ``threads``-th case
+    and runs them :data:`LANES` at a time (:func:`_phys_harmonic_lanes`). A case's row does
+    not depend on the cases beside it: with ``threads`` ≥ n each case runs alone in its lanes,
+    and the rows are the same to the bit (``tests/test_engine_lanes.py``).
     """
     n = amps.shape[0]
     out = np.empty((n, N_POUT))
