@@ -230,6 +230,56 @@ def test_compiled_damping_fixed_point_is_bit_identical_to_python(energy, monkeyp
     assert len(outcomes) >= 3, outcomes  # the random lines reach caps as well as convergence
 
 
+def test_compiled_harmonic_loop_is_bit_identical_to_python(stochastic, monkeypatch):
+    """The compiled loop of the harmonic iterations (the fixed points and the stiffness
+    updates between them) against the same loop run by Python with NumPy's
+    ``energy_stiffness`` and ``force_stiffness`` (the loop before it was compiled): the same
+    outcome, iteration and bits of c and k at 800 random lines of all four harmonic methods,
+    with and without the air, under both tolerances, every outcome but the denominator cap
+    reached."""
+    import dataclasses
+
+    base = NonlinearTerms.from_params(stochastic)
+    rng = np.random.default_rng(5)
+    lines = []
+    for trial in range(200):
+        terms = dataclasses.replace(
+            base,
+            mass_kg=base.mass_kg * rng.uniform(0.3, 3.0),
+            spring_rate_N_per_m=base.spring_rate_N_per_m * rng.uniform(0.0, 3.0),
+            air_area_m2=base.air_area_m2 * rng.choice([0.0, 1.0]) * rng.uniform(0.3, 3.0),
+            air_volume_m3=base.air_volume_m3 * rng.uniform(0.3, 3.0),
+            gas_constant_J=base.gas_constant_J * rng.uniform(0.3, 3.0),
+            quadratic_kg_per_m=base.quadratic_kg_per_m * rng.choice([0.0, 0.3, 1.0, 3.0]),
+            coulomb_N=base.coulomb_N * rng.choice([0.0, 0.3, 1.0, 3.0]),
+            laminar_N_s_per_m=base.laminar_N_s_per_m * rng.choice([0.0, 0.3, 1.0, 3.0]),
+        )
+        tol = linearization.DEFAULT_TOLERANCES if trial % 2 else linearization.LISTING_TOLERANCES
+        if trial % 7 == 0:
+            tol = dataclasses.replace(tol, max_iterations=int(rng.integers(1, 30)))
+        for method in ("HLEM", "DHLEM", "HLFM", "DHLFM"):
+            omega, amp = float(rng.uniform(0.5, 130.0)), float(10.0 ** rng.uniform(-5.0, -0.5))
+            got = linearization._harmonic_iteration(method, terms, omega, amp, tol)
+            lines.append((method, terms, omega, amp, tol, got))
+    compiled_harmonic = linearization._harmonic_kernel
+    monkeypatch.setattr(linearization, "_harmonic_kernel", linearization._harmonic_loop)
+    reasons = set()
+    for method, terms, omega, amp, tol, got in lines:
+        energy = method in ("HLEM", "DHLEM")
+        law = linearization.energy_stiffness if energy else linearization.force_stiffness
+
+        def numpy_stiffness(_energy, z, *_air, t=terms, f=law):
+            return float(f(z, t))
+
+        monkeypatch.setattr(linearization, "_stiffness_compiled", numpy_stiffness)
+        expected = linearization._harmonic_iteration(method, terms, omega, amp, tol)
+        assert got[2:] == expected[2:], (method, got, expected)
+        assert np.float64(got[:2]).tobytes() == np.float64(expected[:2]).tobytes(), (got, expected)
+        reasons.add(got[3])
+    assert compiled_harmonic is not linearization._harmonic_loop
+    assert reasons == {"converged", "max iterations", "amplitude floor", "end stop", "damping cap"}
+
+
 def test_air_stiffness_formulas_against_the_engine_force_law(stochastic):
     """Energy: ∫ F_air over a compression + an extension quarter = k_air Z²; force: secants."""
     terms = NonlinearTerms.from_params(stochastic)

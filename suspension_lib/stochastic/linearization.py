@@ -952,16 +952,32 @@ def _sl_method(
 # ``pow(x, 2.0)`` (it differs from ``x * x`` in about 1 of 1200 doubles), is ``x ** two``
 # with ``two = 2.0`` passed at run time: compiled, that is the same ``pow`` (a constant
 # exponent would be folded by LLVM into ``x * x``).
-# The stiffness updates stay in Python (NumPy's log1p and scalar powers, about 1 call in
-# 40). Numba is imported, and the loop compiled or loaded from numba's cache, at the first
+# The stiffness updates between the fixed points are compiled too (_stiffness_update, in
+# _harmonic_loop): there were as many of them as fixed points (158 000 in chapter 8, 128 000
+# in chapter 7), each some 20 microseconds of NumPy on one number. They are NumPy's
+# operations on a double: its ``x ** 2`` of a scalar is ``pow(x, 2.0)`` (passed as ``two``,
+# as above), of a 0-d array ``x * x``, and its log1p is the C library's, as numba's.
+# Numba is imported, and the loops compiled or loaded from numba's cache, at the first
 # iteration, not at import.
 _FIXED_POINT_CONVERGED, _DAMPING_CAPPED, _AMPLITUDE_FLOOR, _DENOMINATOR_CAPPED, _NO_FIXED_POINT = (
     range(5)
 )
 _fixed_point_kernel: Any = None
-# Set by _fixed_point() before it compiles the loop that calls them.
+_harmonic_kernel: Any = None
+# Set by _fixed_point() before it compiles the loops that call them.
 _force_law_compiled: Any = None
 _energy_law_compiled: Any = None
+_stiffness_compiled: Any = None
+# Outcomes of _harmonic_loop beyond the fixed point's caps, and what _harmonic_iteration says.
+_H_CONVERGED, _H_END_STOP, _H_MAX_ITERATIONS = range(5, 8)
+_HARMONIC_REASONS = {
+    _DAMPING_CAPPED: "damping cap",
+    _AMPLITUDE_FLOOR: "amplitude floor",
+    _DENOMINATOR_CAPPED: "denominator cap",
+    _H_CONVERGED: "converged",
+    _H_END_STOP: "end stop",
+    _H_MAX_ITERATIONS: "max iterations",
+}
 
 
 def _damping_fixed_point(
@@ -1011,16 +1027,99 @@ def _damping_fixed_point(
     return _NO_FIXED_POINT, c, z, max_it
 
 
+def _stiffness_update(
+    energy: bool,
+    z: float,
+    spring: float,
+    gas: float,
+    area: float,
+    volume: float,
+    tangent: float,
+    two: float,
+) -> float:
+    """:func:`energy_stiffness` (``energy``) or :func:`force_stiffness` at one amplitude z, m,
+    with the air on, as NumPy computes them (compiled in :func:`_fixed_point`; ``two`` = 2.0,
+    see the comment above); N/m."""
+    if energy:
+        u2 = (area * z / volume) ** two
+        if not u2 < 1.0:
+            return spring + math.inf
+        if z > 0.0:
+            return spring + -gas * math.log1p(-u2) / (z * z)
+        return spring + tangent
+    zr = RMS_FACTOR * z
+    denom = volume**two - (area * zr) ** two
+    if denom > 0.0:
+        return spring + gas * area**two / denom
+    return spring + math.inf
+
+
+def _harmonic_loop(
+    energy: bool,
+    omega: float,
+    mw2: float,
+    mw2y: float,
+    laws: tuple[float, float, float],
+    rtol: float,
+    floor: float,
+    c_cap: float,
+    has_d_cap: bool,
+    d_cap: float,
+    max_it: int,
+    two: float,
+    air: tuple[float, float, float, float, float],
+    air_on: bool,
+    exhaustion_m: float,
+    k_atol: float,
+    k_rtol: float,
+    c_start: float,
+    k_end_stop: float,
+) -> tuple[int, float, float, int]:
+    """HL50/EHL50/PFL50/ESL50 loop 20 at one line (compiled by :func:`_fixed_point`): the
+    damping's fixed point at each k (:func:`_damping_fixed_point`), then the stiffness at its
+    amplitude (:func:`_stiffness_update`), until k settles, a cap, the end stop or
+    ``max_it``. ``air`` is (k_s, MRT, A, V0, MRT A²/V0²). Returns (outcome, c, k, the
+    iteration it ended at); a cap's c is inf."""
+    c = c_start
+    k = air[0]
+    it = 1
+    while it <= max_it:
+        outcome, c, z, it = _fixed_point_kernel(
+            energy, omega, c, k, mw2, mw2y, laws, rtol, floor, c_cap, has_d_cap, d_cap, it,
+            max_it, two,
+        )  # fmt: skip
+        if outcome == _DAMPING_CAPPED or outcome == _AMPLITUDE_FLOOR:
+            return outcome, math.inf, k, it
+        if outcome == _DENOMINATOR_CAPPED:
+            return outcome, math.inf, k, it
+        if outcome == _NO_FIXED_POINT:
+            break
+        if not air_on:
+            return _H_CONVERGED, c, k, it
+        if z >= exhaustion_m:
+            return _H_END_STOP, c, k_end_stop, it
+        k_old = k
+        k = _stiffness_compiled(energy, z, air[0], air[1], air[2], air[3], air[4], two)
+        if abs(k_old - k) <= k_atol + k_rtol * abs(k):
+            return _H_CONVERGED, c, k, it
+        it += 1
+    return _H_MAX_ITERATIONS, c, k, max_it
+
+
 def _fixed_point() -> Any:
-    """:func:`_damping_fixed_point` compiled (numba, cached on disk; at the first call)."""
-    global _fixed_point_kernel, _force_law_compiled, _energy_law_compiled
+    """:func:`_damping_fixed_point` compiled (numba, cached on disk; at the first call), and
+    :func:`_harmonic_loop` with it."""
+    global _fixed_point_kernel, _harmonic_kernel
+    global _force_law_compiled, _energy_law_compiled, _stiffness_compiled
     if _fixed_point_kernel is None:
         import numba
 
         options = {"cache": True, "error_model": "numpy"}
         _force_law_compiled = numba.njit(**options)(_force_law)
         _energy_law_compiled = numba.njit(**options)(_energy_law)
+        _stiffness_compiled = numba.njit(**options)(_stiffness_update)
         _fixed_point_kernel = numba.njit(**options)(_damping_fixed_point)
+        _harmonic_kernel = numba.njit(**options)(_harmonic_loop)
     return _fixed_point_kernel
 
 
@@ -1029,45 +1128,32 @@ def _harmonic_iteration(
 ) -> tuple[float, float, int, str]:
     """HL50/EHL50/PFL50/ESL50 loop 20: (c, k) at one line; see the module docstring.
 
-    The damping's fixed point at each ``k`` is :func:`_damping_fixed_point` (compiled); the
-    stiffness update between them is here.
+    The loop is :func:`_harmonic_loop` (compiled): the damping's fixed point at each ``k``
+    (:func:`_damping_fixed_point`), the stiffness update between them
+    (:func:`energy_stiffness`, :func:`force_stiffness` as :func:`_stiffness_update`).
     """
     if amplitude <= 0.0:
         return math.nan, math.nan, 0, "no excitation"
     m = terms.mass_kg
-    energy = method in ("HLEM", "DHLEM")
-    stiffness = energy_stiffness if energy else force_stiffness
     d_cap = _DENOMINATOR_CAP[method]
-    c = START_DAMPING_N_S_PER_M
-    k = terms.spring_rate_N_per_m
     mw2 = m * omega * omega
-    fixed_point = _fixed_point()
-    laws = (terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m)
-    caps = (_DAMPING_CAP[method], d_cap is not None, 0.0 if d_cap is None else d_cap)
-    it = 1
-    while it <= tol.max_iterations:
-        outcome, c, z, it = fixed_point(
-            energy, omega, c, k, mw2, mw2 * amplitude, laws, tol.damping_rtol,
-            tol.min_amplitude_m, *caps, it, tol.max_iterations, 2.0,
-        )  # fmt: skip
-        if outcome == _DAMPING_CAPPED:
-            return math.inf, k, it, "damping cap"
-        if outcome == _AMPLITUDE_FLOOR:
-            return math.inf, k, it, "amplitude floor"
-        if outcome == _DENOMINATOR_CAPPED:
-            return math.inf, k, it, "denominator cap"
-        if outcome == _NO_FIXED_POINT:
-            break
-        if not terms.air_on:
-            return c, k, it, "converged"
-        if z >= terms.exhaustion_travel_m:
-            return c, END_STOP_STIFFNESS_N_PER_M, it, "end stop"
-        k_old = k
-        k = float(stiffness(z, terms))
-        if abs(k_old - k) <= tol.stiffness_atol_N_per_m + tol.stiffness_rtol * abs(k):
-            return c, k, it, "converged"
-        it += 1
-    return c, k, tol.max_iterations, "max iterations"
+    _fixed_point()
+    air = (
+        terms.spring_rate_N_per_m,
+        terms.gas_constant_J,
+        terms.air_area_m2,
+        terms.air_volume_m3,
+        terms.air_stiffness_N_per_m,
+    )
+    outcome, c, k, it = _harmonic_kernel(
+        method in ("HLEM", "DHLEM"), omega, mw2, mw2 * amplitude,
+        (terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m),
+        tol.damping_rtol, tol.min_amplitude_m, _DAMPING_CAP[method], d_cap is not None,
+        0.0 if d_cap is None else d_cap, tol.max_iterations, 2.0, air, terms.air_on,
+        terms.exhaustion_travel_m, tol.stiffness_atol_N_per_m, tol.stiffness_rtol,
+        START_DAMPING_N_S_PER_M, END_STOP_STIFFNESS_N_PER_M,
+    )  # fmt: skip
+    return c, k, it, _HARMONIC_REASONS[outcome]
 
 
 def _linearization_line(
