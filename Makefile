@@ -46,10 +46,11 @@ html: install
 ## NUMBA_NUM_THREADS=1 keeps each worker on one core. Chapter results of nbval's kernels go to
 ## _build/nbval-results (a unit test or doctest sets its own folder). Before pytest, the engine
 ## is compiled into numba's cache in two processes (tests/support/precompile.py: the physical
-## model in one, the listing model and the shock damper in the other), so that the workers and
-## kernels do not compile the same functions at once; with a warm cache this takes ~3 s. The
-## book's HTML is built inside the run, by the browser tests (tests/test_browser.py), on one
-## worker beside the other tests, from the committed notebooks. Each worker's chapter kernels
+## model, the shock damper and the linearization in one, the listing model in the other), so
+## that the workers and kernels do not compile the same functions at once (from an empty cache
+## about 50 s, with a warm one ~3 s). The book's HTML is built inside the run, by the browser
+## tests (tests/test_browser.py), on one worker beside the other tests, from the committed
+## notebooks. Each worker's chapter kernels
 ## are forked from one process that has imported the chapters' modules (tests/support/
 ## kernel_fork.py: about 1.3 s less a kernel; SUSPENSION_TEST_KERNEL_FORK=0 switches it off).
 ## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these

@@ -2006,12 +2006,18 @@ def _tyre_track(q, ext, air, length, u1, ud1):
         ext[5] = min(ext[5], q[Q_KT] * u1 + q[Q_CT] * ud1)
 
 
-@njit(inline=INLINE)
-def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
+@njit
+def _phys_segment(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
     """Advance the physical state over [t0, t0 + h] with its events (slip/stick, Z_c, tyre).
 
     Returns the state at the end, the force evaluations, whether any part slipped and
-    whether z left [0, max_travel_m] (a stop was touched) on any segment.
+    whether z left [0, max_travel_m] (a stop was touched) on any segment. A plain call, one
+    compiled copy: the plain steps of the lanes are their own (:func:`_phys_harmonic_lanes`,
+    :func:`_phys_step_lanes`), and the steps that come here (events, the recorded runs of
+    :func:`physical_step_case`) are few. Inlined into :func:`_phys_advance` as well, it was
+    two copies more to compile: the physical part of ``make test``'s precompile took 61.8 s
+    from an empty cache, against 38.8 s; the recorded runs take 1.24 times as long
+    (``benchmarks/results/lanes.txt``).
     """
     amp, omega, vb = exc
     z, zd, u, ud, az, au, stop, stuck, s, air = state
@@ -2186,12 +2192,6 @@ def _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
 
 
 @njit
-def _phys_segment(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
-    """:func:`_phys_segment_inline` as a plain call (the sub-steps of a stop contact)."""
-    return _phys_segment_inline(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track)
-
-
-@njit
 def _contact_step(p, q):
     """Longest sub-step while a stop is touched: CONTACT_STEP_FRACTION·(μ/k_s)^(1/2), s."""
     m = p[I_MASS]
@@ -2205,9 +2205,7 @@ def _contact_step(p, q):
 def _phys_advance(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track, hc):
     """One step of the physical model, taken again in sub-steps ≤ hc if it touches a stop."""
     start_ext = (ext[0], ext[1], ext[2], ext[3], ext[4], ext[5])
-    end, evals, slipped, touched = _phys_segment_inline(
-        p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track
-    )
+    end, evals, slipped, touched = _phys_segment(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track)
     if not touched or h <= hc:
         return end, evals, slipped
     ext[0], ext[1], ext[2], ext[3], ext[4], ext[5] = start_ext

@@ -22,7 +22,7 @@ import numpy as np
 def _listing_harmonic() -> None:
     from suspension_lib.model import harmonic
     from suspension_lib.params import ParameterSet
-    from suspension_lib.stochastic import linearization, montecarlo, spectra
+    from suspension_lib.stochastic import montecarlo, spectra
 
     optf = ParameterSet.load("optf").system
     for stick in ("thesis", "karnopp"):
@@ -30,10 +30,19 @@ def _listing_harmonic() -> None:
         harmonic.surface(optf, [0.0127], [1.5], stick=stick, accelerate=True)
         harmonic.steady_state(optf, 0.0127, 1.5, stick=stick, trajectory=True)
     spectrum = spectra.load("field")
-    if spectrum is not None:
+    if spectrum is not None:  # the Monte Carlo runs share the listing model's helpers
         stochastic = ParameterSet.load("stochastic").system
         montecarlo.monte_carlo(stochastic, spectrum, n_seeds=1, duration_s=0.2, transient_s=0.1)
-        linearization.linearize(stochastic, spectrum, "DHLFM")  # the compiled fixed point
+
+
+def _linearization() -> None:
+    """The harmonic iterations' compiled loops (their own helpers, none of the engine's)."""
+    from suspension_lib.params import ParameterSet
+    from suspension_lib.stochastic import linearization, spectra
+
+    spectrum = spectra.load("field")
+    if spectrum is not None:
+        linearization.linearize(ParameterSet.load("stochastic").system, spectrum, "DHLFM")
 
 
 def _listing_steps() -> None:
@@ -77,13 +86,20 @@ def _shock() -> None:
     shock.simulate(p, t, p.rig_mean_position_m + 0.3 * t, np.full_like(t, 0.3))
 
 
-PARTS = ((_physical_harmonic, _physical_steps), (_listing_steps, _listing_harmonic, _shock))
+PARTS = (
+    (_physical_harmonic, _physical_steps, _shock, _linearization),
+    (_listing_steps, _listing_harmonic),
+)
 """The workloads, one part per process (dealt round-robin): a model's entry points share
 their plain-njit helpers, which each process compiles for itself, so a model stays in one
 process. Split across the models instead (the physical harmonic runs with the listing steps)
-it took 48 s against 63 s. The shock damper (about 5 s) goes with the listing model, the
-shorter part: from an empty cache on 2 cores, physical 53.8 s against listing and shock
-45.2 s (it was 58 s against 49 s with the shock in the physical part)."""
+it took 48 s against 63 s. The shock damper (about 5 s) and the linearization's loops
+(about 2 s), which have their own helpers, go with the shorter part: from an empty cache,
+one part at a time, the physical model took 38.8 s and the listing model with the
+stochastic kernels 53.7 s (before the physical segment was one compiled copy, 61.8 s
+against 53.0 s, the shock with the listing model); both at once, as ``make test`` runs them,
+40.6-45.7 s and 50.0-53.8 s. The listing's steady state (``harmonic_case``) moved to the
+physical part took that part to 55-62 s: it compiles the listing's helpers again."""
 
 
 def main(argv: list[str]) -> int:
