@@ -1057,29 +1057,27 @@ def _stiffness_update(
 def _harmonic_loop(
     energy: bool,
     omega: float,
-    mw2: float,
-    mw2y: float,
-    laws: tuple[float, float, float],
-    rtol: float,
-    floor: float,
-    c_cap: float,
-    has_d_cap: bool,
-    d_cap: float,
+    mass_terms: tuple[float, float],
+    damping_rules: tuple[tuple[float, float, float], float, float, float, bool, float],
     max_it: int,
     two: float,
     air: tuple[float, float, float, float, float],
     air_on: bool,
     exhaustion_m: float,
-    k_atol: float,
-    k_rtol: float,
+    k_rules: tuple[float, float],
     c_start: float,
     k_end_stop: float,
 ) -> tuple[int, float, float, int]:
     """HL50/EHL50/PFL50/ESL50 loop 20 at one line (compiled by :func:`_fixed_point`): the
     damping's fixed point at each k (:func:`_damping_fixed_point`), then the stiffness at its
-    amplitude (:func:`_stiffness_update`), until k settles, a cap, the end stop or
-    ``max_it``. ``air`` is (k_s, MRT, A, V0, MRT A²/V0²). Returns (outcome, c, k, the
-    iteration it ended at); a cap's c is inf."""
+    amplitude (:func:`_stiffness_update`), until k settles (``k_rules``: |Δk| ≤ atol +
+    rtol·|k|), a cap, the end stop or ``max_it``. ``mass_terms`` is (mω², mω²Y),
+    ``damping_rules`` the fixed point's (laws, rtol, floor, c_cap, has_d_cap, d_cap), ``air``
+    (k_s, MRT, A, V0, MRT A²/V0²). Returns (outcome, c, k, the iteration it ended at); a
+    cap's c is inf."""
+    mw2, mw2y = mass_terms
+    laws, rtol, floor, c_cap, has_d_cap, d_cap = damping_rules
+    k_atol, k_rtol = k_rules
     c = c_start
     k = air[0]
     it = 1
@@ -1145,13 +1143,19 @@ def _harmonic_iteration(
         terms.air_volume_m3,
         terms.air_stiffness_N_per_m,
     )
-    outcome, c, k, it = _harmonic_kernel(
-        method in ("HLEM", "DHLEM"), omega, mw2, mw2 * amplitude,
+    damping_rules = (
         (terms.quadratic_kg_per_m, terms.coulomb_N, terms.laminar_N_s_per_m),
-        tol.damping_rtol, tol.min_amplitude_m, _DAMPING_CAP[method], d_cap is not None,
-        0.0 if d_cap is None else d_cap, tol.max_iterations, 2.0, air, terms.air_on,
-        terms.exhaustion_travel_m, tol.stiffness_atol_N_per_m, tol.stiffness_rtol,
-        START_DAMPING_N_S_PER_M, END_STOP_STIFFNESS_N_PER_M,
+        tol.damping_rtol,
+        tol.min_amplitude_m,
+        _DAMPING_CAP[method],
+        d_cap is not None,
+        0.0 if d_cap is None else d_cap,
+    )
+    outcome, c, k, it = _harmonic_kernel(
+        method in ("HLEM", "DHLEM"), omega, (mw2, mw2 * amplitude), damping_rules,
+        tol.max_iterations, 2.0, air, terms.air_on, terms.exhaustion_travel_m,
+        (tol.stiffness_atol_N_per_m, tol.stiffness_rtol), START_DAMPING_N_S_PER_M,
+        END_STOP_STIFFNESS_N_PER_M,
     )  # fmt: skip
     return c, k, it, _HARMONIC_REASONS[outcome]
 
