@@ -2016,7 +2016,7 @@ def _phys_segment(p, q, exc, t0, h, state, ydd_m, ydd_e, ext, track):
     :func:`_phys_step_lanes`), and the steps that come here (events, the recorded runs of
     :func:`physical_step_case`) are few. Inlined into :func:`_phys_advance` as well, it was
     two copies more to compile: the physical part of ``make test``'s precompile took 61.8 s
-    from an empty cache, against 38.8 s; the recorded runs take 1.24 times as long
+    from an empty cache, against 38.8 s; the recorded runs take 1.1-1.25 times as long
     (``benchmarks/results/lanes.txt``).
     """
     amp, omega, vb = exc
