@@ -1086,9 +1086,11 @@ def _harmonic_loop(
             energy, omega, c, k, mw2, mw2y, laws, rtol, floor, c_cap, has_d_cap, d_cap, it,
             max_it, two,
         )  # fmt: skip
-        if outcome == _DAMPING_CAPPED or outcome == _AMPLITUDE_FLOOR:
-            return outcome, math.inf, k, it
-        if outcome == _DENOMINATOR_CAPPED:
+        if (
+            outcome == _DAMPING_CAPPED
+            or outcome == _AMPLITUDE_FLOOR
+            or outcome == _DENOMINATOR_CAPPED
+        ):
             return outcome, math.inf, k, it
         if outcome == _NO_FIXED_POINT:
             break
