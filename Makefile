@@ -55,13 +55,22 @@ html: install
 ## kernel_fork.py: about 1.3 s less a kernel; SUSPENSION_TEST_KERNEL_FORK=0 switches it off).
 ## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these
 ## machines) no process writes the .pyc of what it imports, so every test subprocess and kernel
-## would compile the package's sources again (0.3 s for the engine and chapter modules).
+## would compile the package's sources again (0.3 s for the engine and chapter modules). For
+## the same reason pytest is run with PYTHONDONTWRITEBYTECODE empty: pytest then keeps the test
+## modules it has rewritten for their asserts (tests/__pycache__), which each worker otherwise
+## rewrites again at every run (collection 4.7 s against 7.0 s, three runs each).
+## NUMBA_THREADING_LAYER=workqueue: numba's threading layer that survives a fork, so that the
+## kernels' zygote can load the compiled engine once for all its kernels (numba would pick
+## GNU OpenMP, which does not; the engine's results do not depend on the layer or the
+## thread count, tests/test_engine_lanes.py).
 XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
+TEST_ENV := SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 \
+	NUMBA_THREADING_LAYER=workqueue PYTHONDONTWRITEBYTECODE=
 test: install
 	$(BIN)/python -m compileall -q -j 0 suspension_lib >/dev/null
 	$(BIN)/python tests/support/precompile.py 0 2 & pid=$$!; \
 	$(BIN)/python tests/support/precompile.py 1 2 && wait $$pid
-	SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
+	$(TEST_ENV) $(BIN)/python -m pytest -q $(XDIST) -p no:cacheprovider --doctest-modules --nbval-lax --nbval-sanitize-with book/nbval_sanitize.cfg tests suspension_lib book/chapters
 
 lint: install
 	$(BIN)/ruff check suspension_lib tests benchmarks studies

@@ -43,9 +43,20 @@ print(json.dumps({"preloaded": preloaded, "state": state}))
 """
 
 
-def _probe(folder) -> dict:
+#: A chapter's first engine call, and whether the engine's code was there before it.
+ENGINE_PROBE = """
+import json
+from suspension_lib.model import _engine, harmonic
+from suspension_lib.params import ParameterSet
+loaded = len(_engine.harmonic_grid.overloads)
+s = harmonic.surface(ParameterSet.load("optf").system, [0.0127, 0.05], [1.5, 4.0])
+print(json.dumps({"loaded": loaded, "tr": s.transmissibility.tolist()}))
+"""
+
+
+def _probe(folder, code: str = PROBE) -> dict:
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(PROBE)]
+    nb.cells = [nbformat.v4.new_code_cell(code)]
     nbclient.NotebookClient(
         nb, kernel_name="python3", timeout=120, config=kernel_config(),
         resources={"metadata": {"path": str(folder)}},
@@ -68,6 +79,7 @@ def zygote(tmp_path, monkeypatch):
     )  # fmt: skip
     monkeypatch.setenv(kernel_fork.SOCKET_ENV, path)
     monkeypatch.delenv("SUSPENSION_TEST_KERNEL_FORK", raising=False)
+    monkeypatch.setenv("NUMBA_THREADING_LAYER", "workqueue")  # as make test: fork-safe
     process = subprocess.Popen(
         [sys.executable, "-Xfrozen_modules=off", kernel_fork.__file__, "serve", path],
         stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, text=True,
@@ -100,3 +112,43 @@ def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(zygote, tmp_p
         ], category
     for key, value in ordinary["state"].items():
         assert forked["state"][key] == value, key
+
+
+def test_a_forked_kernel_has_the_compiled_engine_and_computes_as_an_ordinary_one(
+    zygote, tmp_path, monkeypatch
+):
+    """The zygote loads the engine's compiled code from numba's cache (the threading layer
+    survives the fork): a forked kernel's first engine call finds it there, and computes
+    what an ordinary kernel (which loads it itself) and this process compute, to the bit."""
+    from suspension_lib.model import harmonic
+    from suspension_lib.params import ParameterSet
+
+    here = harmonic.surface(ParameterSet.load("optf").system, [0.0127, 0.05], [1.5, 4.0])
+    forked = _probe(tmp_path, ENGINE_PROBE)
+    monkeypatch.setenv("SUSPENSION_TEST_KERNEL_FORK", "0")
+    ordinary = _probe(tmp_path, ENGINE_PROBE)
+    assert forked["loaded"] > 0 and ordinary["loaded"] == 0
+    assert forked["tr"] == ordinary["tr"] == here.transmissibility.tolist()
+
+
+def test_no_compiled_code_is_loaded_under_a_layer_that_does_not_survive_a_fork(monkeypatch):
+    """Under GNU OpenMP (numba's choice without TBB) a child forked after the layer started
+    terminates: the zygote then loads nothing (and starts no threading layer)."""
+    code = (
+        "import sys; sys.path.insert(0, sys.argv[1]); import kernel_fork; "
+        "from suspension_lib.model import _engine; from numba.np.ufunc import parallel; "
+        "kernel_fork._load_compiled(); "
+        "print(len(_engine.harmonic_grid.overloads), parallel._is_initialized)"
+    )
+    support = os.path.dirname(kernel_fork.__file__)
+    for layer, expected in (("omp", "0 False"), ("workqueue", None)):
+        env = {**os.environ, "NUMBA_THREADING_LAYER": layer}
+        done = subprocess.run(
+            [sys.executable, "-c", code, support], env=env, capture_output=True, text=True,
+            check=True,
+        )  # fmt: skip
+        if expected is None:
+            count, started = done.stdout.split()
+            assert int(count) > 0 and started == "True", done.stdout
+        else:
+            assert done.stdout.strip() == expected, done.stdout

@@ -26,9 +26,11 @@ Jupyter starts a kernel from its kernelspec; the test session's kernelspec ``pyt
 A kernel killed by Jupyter (the pipeline's and nbval's kernels are killed once their notebook
 has run) is the launcher's death: the forked kernel's watchdog thread sees the socket close
 and ends the kernel at once (``os._exit``), as the kill would have. A kernel that shuts down on
-request exits normally (its ``atexit`` handlers run). The zygote holds no thread, no ZeroMQ
-context and no event loop when it forks (it only imports; no compiled engine call, since
-numba's OpenMP threading layer cannot survive a fork).
+request exits normally (its ``atexit`` handlers run). The zygote holds no Python thread, no
+ZeroMQ context and no event loop when it forks: it imports, and it loads the engine's compiled
+functions from numba's cache (:func:`_load_compiled`) when numba's threading layer survives a
+fork (``make test`` chooses ``workqueue``; the OpenMP layer does not, and then nothing is
+loaded); it makes no engine call.
 
 ``SUSPENSION_TEST_KERNEL_FORK=0`` switches it off (kernels started as without it).
 """
@@ -165,10 +167,52 @@ def _preload() -> None:
     import suspension_lib.performance.indices  # noqa: F401
     import suspension_lib.plotting  # noqa: F401
     import suspension_lib.reproduction.scorecard  # noqa: F401
+    import suspension_lib.stochastic.linearization  # noqa: F401
     import suspension_lib.stochastic.montecarlo  # noqa: F401
     import suspension_lib.sweep  # noqa: F401
 
     del matplotlib
+    _load_compiled()
+
+
+#: numba's threading layers that survive a ``fork()`` once started (numba's documentation,
+#: *The Threading Layers*). GNU OpenMP (``omp``, numba's choice here when TBB is missing) does
+#: not: a child forked after it started terminates ("fork() called from a process already
+#: using GNU OpenMP, this is unsafe"). ``make test`` sets ``NUMBA_THREADING_LAYER=workqueue``.
+FORK_SAFE_LAYERS = ("workqueue", "tbb", "forksafe", "safe")
+
+
+def _load_compiled() -> None:
+    """Load the engine's compiled functions from numba's on-disk cache into the zygote, so
+    that a kernel does not load them again (what a chapter's first engine call spends: about
+    0.4 s for the steady-state grid, 0.5 s for all 47 entries of the cache).
+
+    Only what the cache holds for this machine and these sources is loaded (the index key of
+    numba's cache: signature, target, bytecode), never compiled: an entry point missing from
+    the cache is compiled where it is first called, as without the zygote. Loading starts
+    numba's threading layer (the code is linked against it), so nothing is loaded unless the
+    layer survives a fork (:data:`FORK_SAFE_LAYERS`). The cached functions are those of the
+    digest folder (``suspension_lib.model._cache.njit_cached``).
+    """
+    import numba
+    from numba.core.registry import CPUDispatcher
+
+    from suspension_lib.model._cache import _DigestFunctionCache
+
+    if str(numba.config.THREADING_LAYER).lower() not in FORK_SAFE_LAYERS:
+        return
+    for name, module in list(sys.modules.items()):
+        if not name.startswith("suspension_lib."):
+            continue
+        for value in list(vars(module).values()):
+            if not isinstance(value, CPUDispatcher) or not isinstance(
+                getattr(value, "_cache", None), _DigestFunctionCache
+            ):
+                continue
+            cache, codegen = value._cache, value.targetctx.codegen()
+            for key in cache._cache_file._load_index():
+                if key == cache._index_key(key[0], codegen):  # this machine's, these sources
+                    value.compile(key[0])
 
 
 def _as_in_a_kernel() -> None:

@@ -4,7 +4,10 @@
 and ``... 1 2``) before pytest: with a cold numba cache (a fresh clone) each part compiles
 its share of the engine's entry points into the on-disk cache, once; without it, both
 xdist workers and the first notebook kernels would compile the same functions at the same
-time. With a warm cache each part only loads what it calls (about 2 s).
+time. With a warm cache each part only loads what it calls (about 3 s for the two at once):
+a part that has run leaves a stamp (:func:`_write_stamp`), and a part whose stamp still holds
+(:func:`_warm`: the same sources, interpreter, numba, processor and numba settings, and its
+cache files still there) is skipped, in 0.2 s.
 
 The workload is the public API with the argument types the library passes (a different type
 of an argument would be another specialization): every call below is one the tests and the
@@ -14,9 +17,17 @@ chapters make.
 from __future__ import annotations
 
 import gc
+import hashlib
+import json
+import os
 import sys
+from pathlib import Path
 
 import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+#: Where each part's stamp is kept (``make clean`` removes it).
+STAMPS = ROOT / "_build" / "precompile"
 
 
 def _listing_harmonic() -> None:
@@ -102,12 +113,72 @@ against 53.0 s, the shock with the listing model); both at once, as ``make test`
 physical part took that part to 55-62 s: it compiles the listing's helpers again."""
 
 
+def _key(index: int, count: int) -> str:
+    """What a part's compiled code depends on: every source of the package and this file,
+    the interpreter, numba and llvmlite, the processor (numba's cache keys an entry on it)
+    and numba's settings from the environment."""
+    from importlib.metadata import version
+
+    import llvmlite.binding as ll
+
+    h = hashlib.sha256(f"{index}/{count} {sys.version} {version('numba')} "
+                       f"{version('llvmlite')} {ll.get_host_cpu_name()}".encode())  # fmt: skip
+    h.update(ll.get_host_cpu_features().flatten().encode())
+    settings = sorted((k, v) for k, v in os.environ.items()
+                      if k.startswith("NUMBA_") or k.startswith("SUSPENSION_LIB_"))  # fmt: skip
+    h.update(json.dumps(settings).encode())
+    for path in sorted((ROOT / "suspension_lib").rglob("*.py")) + [Path(__file__).resolve()]:
+        h.update(str(path.relative_to(ROOT)).encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+def _stamp(index: int, count: int) -> Path:
+    return STAMPS / f"part-{index}-of-{count}.json"
+
+
+def _warm(index: int, count: int, key: str) -> bool:
+    """Whether the part's stamp holds: the same key, and every cache index it saw is there."""
+    try:
+        stamp = json.loads(_stamp(index, count).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return stamp.get("key") == key and all(os.path.isfile(p) for p in stamp.get("indexes", []))
+
+
+def _write_stamp(index: int, count: int, key: str) -> None:
+    """Record the part as done: its key and the cache index files of the engine's cached
+    functions (numba's index, ``*.nbi``, of each function in the digest folder)."""
+    from numba.core.registry import CPUDispatcher
+
+    from suspension_lib.model._cache import _DigestFunctionCache
+
+    indexes = set()
+    for name, module in list(sys.modules.items()):
+        if name.startswith("suspension_lib."):
+            for value in list(vars(module).values()):
+                cache = getattr(value, "_cache", None)
+                if isinstance(value, CPUDispatcher) and isinstance(cache, _DigestFunctionCache):
+                    path = cache._cache_file._index_path
+                    if os.path.isfile(path):
+                        indexes.add(path)
+    stamp = _stamp(index, count)
+    stamp.parent.mkdir(parents=True, exist_ok=True)
+    tmp = stamp.with_suffix(f".tmp{os.getpid()}")
+    tmp.write_text(json.dumps({"key": key, "indexes": sorted(indexes)}), encoding="utf-8")
+    os.replace(tmp, stamp)
+
+
 def main(argv: list[str]) -> int:
     index, count = (int(a) for a in argv) if argv else (0, 1)
+    key = _key(index, count)
+    if _warm(index, count, key):
+        return 0
     for k, part in enumerate(PARTS):
         if k % count == index:
             for work in part:
                 work()
+    _write_stamp(index, count, key)
     return 0
 
 
