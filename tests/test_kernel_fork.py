@@ -54,16 +54,19 @@ print(json.dumps({"loaded": loaded, "tr": s.transmissibility.tolist()}))
 """
 
 
-def _probe(folder, code: str = PROBE) -> dict:
+def _probe(folder) -> tuple[dict, dict]:
+    """What :data:`PROBE` and then :data:`ENGINE_PROBE` print, in one kernel."""
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(code)]
+    nb.cells = [nbformat.v4.new_code_cell(PROBE), nbformat.v4.new_code_cell(ENGINE_PROBE)]
     nbclient.NotebookClient(
         nb, kernel_name="python3", timeout=120, config=kernel_config(),
         resources={"metadata": {"path": str(folder)}},
     ).execute()  # fmt: skip
-    outputs = nb.cells[0].outputs
-    text = "".join(o["text"] for o in outputs if o.get("name") == "stdout")
-    return json.loads(text.strip().splitlines()[-1])
+    printed = []
+    for cell in nb.cells:
+        text = "".join(o["text"] for o in cell.outputs if o.get("name") == "stdout")
+        printed.append(json.loads(text.strip().splitlines()[-1]))
+    return printed[0], printed[1]
 
 
 @pytest.fixture
@@ -93,9 +96,19 @@ def zygote(tmp_path, monkeypatch):
 
 
 def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(zygote, tmp_path, monkeypatch):
-    forked = _probe(tmp_path)
+    """The same options, settings, paths and environment; and the engine's compiled code,
+    which the zygote has loaded from numba's cache (the threading layer survives the fork), is
+    there before a chapter's first engine call, which computes what an ordinary kernel (which
+    loads the code itself) and this process compute, to the bit."""
+    from suspension_lib.model import harmonic
+    from suspension_lib.params import ParameterSet
+
+    forked, forked_engine = _probe(tmp_path)
     monkeypatch.setenv("SUSPENSION_TEST_KERNEL_FORK", "0")
-    ordinary = _probe(tmp_path)
+    ordinary, ordinary_engine = _probe(tmp_path)
+    here = harmonic.surface(ParameterSet.load("optf").system, [0.0127, 0.05], [1.5, 4.0])
+    assert forked_engine["loaded"] > 0 and ordinary_engine["loaded"] == 0
+    assert forked_engine["tr"] == ordinary_engine["tr"] == here.transmissibility.tolist()
     assert forked["preloaded"] and not ordinary["preloaded"]
     ordinary["state"]["env"] = [
         kv for kv in ordinary["state"]["env"] if kv[0] != "SUSPENSION_TEST_KERNEL_FORK"
@@ -114,41 +127,19 @@ def test_a_forked_kernel_shows_a_chapter_what_an_ordinary_one_does(zygote, tmp_p
         assert forked["state"][key] == value, key
 
 
-def test_a_forked_kernel_has_the_compiled_engine_and_computes_as_an_ordinary_one(
-    zygote, tmp_path, monkeypatch
-):
-    """The zygote loads the engine's compiled code from numba's cache (the threading layer
-    survives the fork): a forked kernel's first engine call finds it there, and computes
-    what an ordinary kernel (which loads it itself) and this process compute, to the bit."""
-    from suspension_lib.model import harmonic
-    from suspension_lib.params import ParameterSet
-
-    here = harmonic.surface(ParameterSet.load("optf").system, [0.0127, 0.05], [1.5, 4.0])
-    forked = _probe(tmp_path, ENGINE_PROBE)
-    monkeypatch.setenv("SUSPENSION_TEST_KERNEL_FORK", "0")
-    ordinary = _probe(tmp_path, ENGINE_PROBE)
-    assert forked["loaded"] > 0 and ordinary["loaded"] == 0
-    assert forked["tr"] == ordinary["tr"] == here.transmissibility.tolist()
-
-
-def test_no_compiled_code_is_loaded_under_a_layer_that_does_not_survive_a_fork(monkeypatch):
+def test_no_compiled_code_is_loaded_under_a_layer_that_does_not_survive_a_fork():
     """Under GNU OpenMP (numba's choice without TBB) a child forked after the layer started
-    terminates: the zygote then loads nothing (and starts no threading layer)."""
+    terminates: the zygote then loads nothing and starts no threading layer (under
+    ``workqueue`` it loads: the test above)."""
     code = (
         "import sys; sys.path.insert(0, sys.argv[1]); import kernel_fork; "
         "from suspension_lib.model import _engine; from numba.np.ufunc import parallel; "
         "kernel_fork._load_compiled(); "
         "print(len(_engine.harmonic_grid.overloads), parallel._is_initialized)"
     )
-    support = os.path.dirname(kernel_fork.__file__)
-    for layer, expected in (("omp", "0 False"), ("workqueue", None)):
-        env = {**os.environ, "NUMBA_THREADING_LAYER": layer}
-        done = subprocess.run(
-            [sys.executable, "-c", code, support], env=env, capture_output=True, text=True,
-            check=True,
-        )  # fmt: skip
-        if expected is None:
-            count, started = done.stdout.split()
-            assert int(count) > 0 and started == "True", done.stdout
-        else:
-            assert done.stdout.strip() == expected, done.stdout
+    env = {**os.environ, "NUMBA_THREADING_LAYER": "omp"}
+    done = subprocess.run(
+        [sys.executable, "-c", code, os.path.dirname(kernel_fork.__file__)], env=env,
+        capture_output=True, text=True, check=True,
+    )  # fmt: skip
+    assert done.stdout.strip() == "0 False", done.stdout
