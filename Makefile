@@ -48,11 +48,13 @@ html: install
 ## is compiled into numba's cache in two processes (tests/support/precompile.py: the physical
 ## model, the shock damper and the linearization in one, the listing model in the other), so
 ## that the workers and kernels do not compile the same functions at once (from an empty cache
-## about 50 s, with a warm one ~3 s). The book's HTML is built inside the run, by the browser
+## about 50 s; a part whose stamp in _build/precompile still holds is skipped, 0.4 s against
+## 3.3 s for loading the warm cache). The book's HTML is built inside the run, by the browser
 ## tests (tests/test_browser.py), on one worker beside the other tests, from the committed
-## notebooks. Each worker's chapter kernels
-## are forked from one process that has imported the chapters' modules (tests/support/
-## kernel_fork.py: about 1.3 s less a kernel; SUSPENSION_TEST_KERNEL_FORK=0 switches it off).
+## notebooks. Each worker's chapter kernels are forked from one process that has imported the
+## chapters' modules and loaded the compiled engine (tests/support/kernel_fork.py: about 1.3 s
+## less a kernel for the imports, and 0.5 s less for a chapter's first calls of the three
+## models' grids; SUSPENSION_TEST_KERNEL_FORK=0 switches it off).
 ## The package's own bytecode is written first: with PYTHONDONTWRITEBYTECODE set (as on these
 ## machines) no process writes the .pyc of what it imports, so every test subprocess and kernel
 ## would compile the package's sources again (0.3 s for the engine and chapter modules). For
