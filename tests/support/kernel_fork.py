@@ -182,6 +182,24 @@ def _preload() -> None:
 FORK_SAFE_LAYERS = ("workqueue", "tbb", "forksafe", "safe")
 
 
+def digest_dispatchers() -> list:
+    """The imported compiled functions of the package that numba caches in the digest folder
+    (``suspension_lib.model._cache.njit_cached``), each once."""
+    from numba.core.registry import CPUDispatcher
+
+    from suspension_lib.model._cache import _DigestFunctionCache
+
+    found = {}
+    for name, module in list(sys.modules.items()):
+        if name.startswith("suspension_lib."):
+            for value in list(vars(module).values()):
+                if isinstance(value, CPUDispatcher) and isinstance(
+                    getattr(value, "_cache", None), _DigestFunctionCache
+                ):
+                    found[id(value)] = value
+    return list(found.values())
+
+
 def _load_compiled() -> None:
     """Load the engine's compiled functions from numba's on-disk cache into the zygote, so
     that a kernel does not load them again (what a chapter's first engine call spends: about
@@ -191,28 +209,17 @@ def _load_compiled() -> None:
     numba's cache: signature, target, bytecode), never compiled: an entry point missing from
     the cache is compiled where it is first called, as without the zygote. Loading starts
     numba's threading layer (the code is linked against it), so nothing is loaded unless the
-    layer survives a fork (:data:`FORK_SAFE_LAYERS`). The cached functions are those of the
-    digest folder (``suspension_lib.model._cache.njit_cached``).
+    layer survives a fork (:data:`FORK_SAFE_LAYERS`).
     """
     import numba
-    from numba.core.registry import CPUDispatcher
-
-    from suspension_lib.model._cache import _DigestFunctionCache
 
     if str(numba.config.THREADING_LAYER).lower() not in FORK_SAFE_LAYERS:
         return
-    for name, module in list(sys.modules.items()):
-        if not name.startswith("suspension_lib."):
-            continue
-        for value in list(vars(module).values()):
-            if not isinstance(value, CPUDispatcher) or not isinstance(
-                getattr(value, "_cache", None), _DigestFunctionCache
-            ):
-                continue
-            cache, codegen = value._cache, value.targetctx.codegen()
-            for key in cache._cache_file._load_index():
-                if key == cache._index_key(key[0], codegen):  # this machine's, these sources
-                    value.compile(key[0])
+    for dispatcher in digest_dispatchers():
+        cache, codegen = dispatcher._cache, dispatcher.targetctx.codegen()
+        for key in cache._cache_file._load_index():
+            if key == cache._index_key(key[0], codegen):  # this machine's, these sources
+                dispatcher.compile(key[0])
 
 
 def _as_in_a_kernel() -> None:

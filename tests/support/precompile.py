@@ -149,19 +149,10 @@ def _warm(index: int, count: int, key: str) -> bool:
 def _write_stamp(index: int, count: int, key: str) -> None:
     """Record the part as done: its key and the cache index files of the engine's cached
     functions (numba's index, ``*.nbi``, of each function in the digest folder)."""
-    from numba.core.registry import CPUDispatcher
+    from kernel_fork import digest_dispatchers  # this folder, the script's first on sys.path
 
-    from suspension_lib.model._cache import _DigestFunctionCache
-
-    indexes = set()
-    for name, module in list(sys.modules.items()):
-        if name.startswith("suspension_lib."):
-            for value in list(vars(module).values()):
-                cache = getattr(value, "_cache", None)
-                if isinstance(value, CPUDispatcher) and isinstance(cache, _DigestFunctionCache):
-                    path = cache._cache_file._index_path
-                    if os.path.isfile(path):
-                        indexes.add(path)
+    paths = (d._cache._cache_file._index_path for d in digest_dispatchers())
+    indexes = {path for path in paths if os.path.isfile(path)}
     stamp = _stamp(index, count)
     stamp.parent.mkdir(parents=True, exist_ok=True)
     tmp = stamp.with_suffix(f".tmp{os.getpid()}")
