@@ -245,3 +245,55 @@ def test_notebook_parameters_are_papermills(key):
             theirs[name] = spec["default"]
     ours = chapters.notebook_parameters(chapter)
     assert list(ours) == list(theirs) and ours == theirs
+
+
+def test_the_rerun_page_shows_what_nbconvert_shows(tmp_path):
+    """:func:`pipeline.render_html` skips nbconvert's BeautifulSoup pass: the page must still
+    show the same text, tables and figures as nbconvert's own exporter, with the remote
+    scripts off and every figure described (its alternative text)."""
+    import base64
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import nbformat
+    from bs4 import BeautifulSoup
+    from nbconvert import HTMLExporter
+
+    from suspension_lib.reproduction import pipeline
+
+    fig, ax = plt.subplots(figsize=(1, 1))
+    ax.plot([0, 1])
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    png = base64.b64encode(buf.getvalue()).decode("ascii")
+    v4 = nbformat.v4
+    table = {"text/html": "<table><tr><td>1.5</td></tr></table>", "text/plain": "t"}
+    alt = {"image/png": {"alt": "given"}}
+    cells = [
+        v4.new_markdown_cell("# Title\n\nText with $x^2$ & <b>bold</b>."),
+        v4.new_code_cell("plot()", outputs=[v4.new_output("display_data", {"image/png": png})]),
+        v4.new_code_cell(
+            "table()", outputs=[v4.new_output("execute_result", table, execution_count=1)]
+        ),
+        v4.new_code_cell(
+            "described()", outputs=[v4.new_output("display_data", {"image/png": png}, metadata=alt)]
+        ),
+    ]
+    path = tmp_path / "page.ipynb"
+    nbformat.write(v4.new_notebook(cells=cells), path)
+    before = path.read_bytes()
+    ours = BeautifulSoup(pipeline.render_html(path).read_text(encoding="utf-8"), "html.parser")
+    assert path.read_bytes() == before  # the alternative texts do not go into the notebook
+    theirs_exporter = HTMLExporter(template_name="classic")
+    theirs_exporter.mathjax_url = theirs_exporter.require_js_url = theirs_exporter.jquery_url = ""
+    body, _ = theirs_exporter.from_notebook_node(nbformat.read(path, as_version=4))
+    theirs = BeautifulSoup(body, "html.parser")
+    assert ours.get_text() == theirs.get_text()
+    assert [i["src"] for i in ours.find_all("img")] == [i["src"] for i in theirs.find_all("img")]
+    assert [i["alt"] for i in ours.find_all("img")] == ["Figure 1 of page", "given"]
+    assert len(ours.find_all("table")) == len(theirs.find_all("table")) == 1
+    assert not [s for s in ours.find_all("script") if s.get("src", "").startswith("http")]

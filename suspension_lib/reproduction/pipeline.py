@@ -481,8 +481,72 @@ def run_chapter(
     return {"notebook": notebook, "html": html, "results": results}
 
 
+#: Alternative text of a rerun's figure in its HTML (``{k}``: the figure's number, ``{stem}``:
+#: the chapter's file name). nbconvert's exporter gives every image without one a generic text
+#: ("No description has been provided for this image").
+FIGURE_ALT = "Figure {k} of {stem}"
+
+
+def _html_exporter() -> Any:
+    """nbconvert's classic HTML exporter without its BeautifulSoup pass over the page.
+
+    ``HTMLExporter.from_notebook_node`` renders the template, then parses the whole page
+    with BeautifulSoup (``html.parser``, the figures' base64 data included) to give images
+    without one an ``alt`` attribute and the cells of the *lab* template a ``tabindex``, and
+    serializes it again. The classic template has no such cells, and :func:`render_html`
+    gives each figure its alternative text through the output's metadata, which the
+    template writes (``get_metadata('alt', 'image/png')``); the pass then changes nothing
+    but the serialization. On chapter 7's rerun it took 0.5-0.9 s of a render of 0.8-1.2 s
+    (three renders each, the same process); ``tests/test_runs.py`` checks that the page
+    shows the same text and images as nbconvert's own.
+    """
+    from nbconvert import HTMLExporter
+    from nbconvert.exporters.templateexporter import TemplateExporter
+    from nbconvert.filters.highlight import Highlight2HTML
+    from nbconvert.filters.widgetsdatatypefilter import WidgetsDataTypeFilter
+
+    class _Exporter(HTMLExporter):
+        def from_notebook_node(self, nb: Any, resources: Any = None, **kw: Any) -> Any:
+            # HTMLExporter.from_notebook_node (nbconvert 7.18) up to the template, then the
+            # page as the template wrote it.
+            langinfo = nb.metadata.get("language_info", {})
+            lexer = langinfo.get("pygments_lexer", langinfo.get("name", None))
+            highlight = self.filters.get(
+                "highlight_code", Highlight2HTML(pygments_lexer=lexer, parent=self)
+            )
+            resources = self._init_resources(resources)
+            data_type = WidgetsDataTypeFilter(
+                notebook_metadata=self._nb_metadata, parent=self, resources=resources
+            )
+            self.register_filter("highlight_code", highlight)
+            self.register_filter("filter_data_type", data_type)
+            return TemplateExporter.from_notebook_node(self, nb, resources, **kw)
+
+    exporter = _Exporter(template_name="classic")
+    exporter.mathjax_url = ""  # no script from outside; math stays as TeX source
+    exporter.require_js_url = ""
+    exporter.jquery_url = ""
+    return exporter
+
+
+def _figure_alt_texts(nb: Any, stem: str) -> None:
+    """Give every image output without alternative text :data:`FIGURE_ALT` (in place)."""
+    k = 0
+    for cell in nb.cells:
+        for out in cell.get("outputs", []) if cell.cell_type == "code" else []:
+            for mime in ("image/png", "image/jpeg"):
+                if mime in out.get("data", {}):
+                    k += 1
+                    meta = out.setdefault("metadata", {}).setdefault(mime, {})
+                    if not (meta.get("alt") or out["metadata"].get("alt")):
+                        meta["alt"] = FIGURE_ALT.format(k=k, stem=stem)
+
+
 def render_html(notebook: Path) -> Path:
     """Render an executed notebook to a standalone HTML file beside it (no remote scripts).
+
+    nbconvert's classic template (:func:`_html_exporter`); every figure has alternative text
+    (:data:`FIGURE_ALT` where the notebook gives none). The notebook file is not changed.
 
     Examples
     --------
@@ -496,19 +560,16 @@ def render_html(notebook: Path) -> Path:
     ('hello.html', True)
     """
     import nbformat
-    from nbconvert import HTMLExporter
 
-    exporter = HTMLExporter(template_name="classic")
-    exporter.mathjax_url = ""  # no script from outside; math stays as TeX source
-    exporter.require_js_url = ""
-    exporter.jquery_url = ""
+    nb = nbformat.read(notebook, as_version=4)
+    _figure_alt_texts(nb, notebook.stem)
     with warnings.catch_warnings():
         # glue's papermill.record outputs have no HTML form; the glued value is shown where
         # the book uses it, so nbconvert's "not able to be represented" is no news to a user.
         warnings.filterwarnings(
             "ignore", message="Your element with mimetype", category=UserWarning
         )
-        body, _ = exporter.from_notebook_node(nbformat.read(notebook, as_version=4))
+        body, _ = _html_exporter().from_notebook_node(nb)
     html = notebook.with_suffix(".html")
     html.write_text(body, encoding="utf-8")
     return html
