@@ -3,7 +3,12 @@
 ``workers=0`` runs in-process with no Dask at all (debugging, profiling); ``scheduler``
 connects a :class:`distributed.Client` to an existing cluster; otherwise a loopback
 :class:`distributed.LocalCluster` with ``workers`` (default: all cores) single-threaded
-worker processes is started and closed around the sweep. Designs are grouped into tasks of
+worker processes is started and closed around the sweep. Its workers start as Dask starts
+them by default (``spawn``): with ``forkserver`` (Dask preloads itself, NumPy and pandas in
+the server) one ``run_named_sweep`` with two workers took 4.11 s instead of 3.54 s (fresh
+processes, medians of 3, 2 cores, 2026-12-24), as the server imports Dask before any worker
+forks where spawned workers import it side by side; it paid only for many clusters in one
+process (the sweep tests, eight clusters: 20.4 s instead of 26.0 s). Designs are grouped into tasks of
 ``batch_size`` designs; by default the size adapts so that a task holds about
 :data:`TARGET_TASK_SECONDS` of work (one design per task for an expensive objective,
 hundreds for a cheap one, where the ~ms scheduling cost per task would dominate).
