@@ -15,6 +15,7 @@ True
 from __future__ import annotations
 
 import os
+from functools import cache
 from importlib.resources import files
 from pathlib import Path
 from typing import Any
@@ -23,8 +24,13 @@ DATA_DIR_ENV = "SUSPENSION_DATA_DIR"
 """Environment variable that replaces the bundled ``data/`` folder (tests, forks)."""
 
 
+@cache
 def package_dir() -> Path:
     """The installed package folder (a file-system install; zip imports are not supported).
+
+    Looked up once per process: :func:`importlib.resources.files` takes about 0.1 ms, and the
+    bundled files are found through it at every design a search or sweep evaluates (three
+    times per U_f; 0.5 s of chapter 6's 1600-design U_f landscape).
 
     Examples
     --------

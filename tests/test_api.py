@@ -143,19 +143,36 @@ def test_make_test_runs_the_doctests():
     assert "--doctest-modules" in target and "suspension_lib" in target
 
 
-def test_doctest_collection_skips_notebooks_data_and_main():
-    """``pytest --doctest-modules suspension_lib`` collects only the package's modules."""
-    root = Path(suspension_lib.__file__).parent.parent
-    done = subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "--collect-only", "--doctest-modules"]
-        + ["-p", "no:cacheprovider", "suspension_lib"],
-        capture_output=True,
-        text=True,
-        cwd=root,
+def test_doctest_collection_skips_notebooks_data_and_main(request):
+    """``pytest --doctest-modules suspension_lib`` collects only the package's modules.
+
+    A session that collects the whole package with its doctests (``make test``; every
+    xdist worker collects the whole suite, nothing deselected) has the items to check;
+    otherwise a collection is run for this test (3-4 s)."""
+    config = request.config
+    whole = (
+        config.getoption("doctestmodules")
+        and "suspension_lib" in [a.rstrip("/") for a in config.args]
+        and not config.getoption("keyword")
+        and not config.getoption("markexpr")
     )
-    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    collected = [line for line in done.stdout.splitlines() if "::" in line]
-    assert collected, done.stdout[-2000:]
+    collected = [
+        item.nodeid
+        for item in request.session.items
+        if whole and item.nodeid.startswith("suspension_lib/") and "::" in item.nodeid
+    ]
+    if not collected:
+        root = Path(suspension_lib.__file__).parent.parent
+        done = subprocess.run(
+            [sys.executable, "-m", "pytest", "-q", "--collect-only", "--doctest-modules"]
+            + ["-p", "no:cacheprovider", "suspension_lib"],
+            capture_output=True,
+            text=True,
+            cwd=root,
+        )
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+        collected = [line for line in done.stdout.splitlines() if "::" in line]
+    assert collected
     assert not [c for c in collected if "notebooks/" in c or "data/" in c or "__main__" in c]
 
 
