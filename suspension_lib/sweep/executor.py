@@ -8,10 +8,12 @@ them by default (``spawn``): with ``forkserver`` (Dask preloads itself, NumPy an
 the server) one ``run_named_sweep`` with two workers took 4.11 s instead of 3.54 s (fresh
 processes, medians of 3, 2 cores, 2026-12-24), as the server imports Dask before any worker
 forks where spawned workers import it side by side; it paid only for many clusters in one
-process (the sweep tests, eight clusters: 20.4 s instead of 26.0 s). Designs are grouped into tasks of
-``batch_size`` designs; by default the size adapts so that a task holds about
-:data:`TARGET_TASK_SECONDS` of work (one design per task for an expensive objective,
-hundreds for a cheap one, where the ~ms scheduling cost per task would dominate).
+process (the sweep tests, eight clusters: 20.4 s instead of 26.0 s).
+
+Designs are grouped into tasks of ``batch_size`` designs; by default the size adapts so
+that a task holds about :data:`TARGET_TASK_SECONDS` of work (one design per task for an
+expensive objective, hundreds for a cheap one, where the ~ms scheduling cost per task would
+dominate).
 
 Failures and retries
     An exception raised by the evaluator is retried ``retries`` times inside the task (not
