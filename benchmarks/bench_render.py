@@ -31,7 +31,6 @@ from pathlib import Path
 
 import nbformat
 from bs4 import BeautifulSoup
-from nbconvert import HTMLExporter
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _round_robin import round_robin  # noqa: E402
@@ -44,10 +43,9 @@ PATHS = ("nbconvert HTMLExporter (before)", "render_html (ours)")
 
 def _nbconvert(notebook: Path) -> str:
     """The page as :func:`pipeline.render_html` made it before: nbconvert's exporter whole."""
-    exporter = HTMLExporter(template_name="classic")
-    exporter.mathjax_url = exporter.require_js_url = exporter.jquery_url = ""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
+        exporter = pipeline._html_exporter(soup_pass=True)
         body, _ = exporter.from_notebook_node(nbformat.read(notebook, as_version=4))
     return body
 

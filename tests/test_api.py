@@ -156,10 +156,9 @@ def test_doctest_collection_skips_notebooks_data_and_main(request):
         and not config.getoption("keyword")
         and not config.getoption("markexpr")
     )
+    items = request.session.items if whole else []
     collected = [
-        item.nodeid
-        for item in request.session.items
-        if whole and item.nodeid.startswith("suspension_lib/") and "::" in item.nodeid
+        i.nodeid for i in items if i.nodeid.startswith("suspension_lib/") and "::" in i.nodeid
     ]
     if not collected:
         root = Path(suspension_lib.__file__).parent.parent

@@ -487,8 +487,10 @@ def run_chapter(
 FIGURE_ALT = "Figure {k} of {stem}"
 
 
-def _html_exporter() -> Any:
-    """nbconvert's classic HTML exporter without its BeautifulSoup pass over the page.
+def _html_exporter(soup_pass: bool = False) -> Any:
+    """nbconvert's classic HTML exporter, no remote scripts, without its BeautifulSoup pass
+    over the page (``soup_pass=True``: nbconvert's ``HTMLExporter`` as it is, the same
+    configuration; the reference of the test and of ``benchmarks/bench_render.py``).
 
     ``HTMLExporter.from_notebook_node`` renders the template, then parses the whole page
     with BeautifulSoup (``html.parser``, the figures' base64 data included) to give images
@@ -522,7 +524,7 @@ def _html_exporter() -> Any:
             self.register_filter("filter_data_type", data_type)
             return TemplateExporter.from_notebook_node(self, nb, resources, **kw)
 
-    exporter = _Exporter(template_name="classic")
+    exporter = (HTMLExporter if soup_pass else _Exporter)(template_name="classic")
     exporter.mathjax_url = ""  # no script from outside; math stays as TeX source
     exporter.require_js_url = ""
     exporter.jquery_url = ""
@@ -533,7 +535,9 @@ def _figure_alt_texts(nb: Any, stem: str) -> None:
     """Give every image output without alternative text :data:`FIGURE_ALT` (in place)."""
     k = 0
     for cell in nb.cells:
-        for out in cell.get("outputs", []) if cell.cell_type == "code" else []:
+        if cell.cell_type != "code":
+            continue
+        for out in cell.get("outputs", []):
             for mime in ("image/png", "image/jpeg"):
                 if mime in out.get("data", {}):
                     k += 1
