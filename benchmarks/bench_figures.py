@@ -6,6 +6,9 @@ onto a canvas nothing shows before the backend drew it again for its PNG;
 :func:`suspension_lib.plotting._draw_each_figure_once` lets the backend show (and close) the
 figures first. The baseline is the same notebook with a first cell that switches that off
 (``plotting._draw_each_figure_once = lambda: None``), i.e. the library as it drew before.
+Since 2026-12-25 that function also makes :func:`suspension_lib.plotting._png_drawn_once`
+the kernel's PNG formatter of figures, so this baseline now lacks both;
+``bench_figure_png.py`` measures the formatter alone (``results/figures.txt`` is from before).
 
 Workloads: the chapter notebooks ch2, ch4 and ch7 with their own (book) parameters, each
 executed by papermill in a fresh kernel, as ``suspension run`` and nbval do; the wall time of

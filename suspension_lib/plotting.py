@@ -9,12 +9,17 @@ way; a chapter notebook only adds titles and annotations.
 
 from __future__ import annotations
 
+import base64
+import functools
+import io
 import sys
 from collections.abc import Sequence
 from typing import Any
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 STYLE: dict[str, Any] = {
     "figure.figsize": (6.4, 4.0),
@@ -46,23 +51,47 @@ THESIS_STYLE: dict[str, Any] = {
 """How a published thesis value is drawn."""
 
 
+def _png_drawn_once(fig: Any, shown_before: Any) -> str | None:
+    """The PNG (base64) a kernel shows for ``fig``: drawn once, when constrained layout
+    placed it; otherwise what ``shown_before`` (the inline backend's formatter) gives.
+
+    IPython's inline backend shows a figure as ``print_figure(fig, bbox_inches="tight")``.
+    For a figure with a layout engine Matplotlib then draws it twice: once without rendering,
+    in which the layout runs and every artist is placed, then (after measuring the extent of
+    every artist for the tight box, a third pass over the ticks and texts) once more for the
+    pixels. Constrained layout already keeps every artist inside the canvas, at its pad from
+    the edge (all 38 figures of the book, checked 2026-12-25: the tight box is the canvas
+    less 0.04 in all round, except the 3-D surfaces, whose box leaves 0.75 in of empty
+    canvas on the left), so the canvas is the figure: ``canvas.print_png`` draws it once, the
+    layout running inside that draw, and encodes the pixels. The image is the canvas, 640 x
+    400 pixels for :func:`figure` (the tight crop with its 0.1 in pad gave 651 x 411).
+    ``benchmarks/bench_figure_png.py`` times both ways on chapter runs.
+    """
+    if not fig.axes or not isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):
+        return shown_before(fig)
+    png = io.BytesIO()
+    fig.canvas.print_png(png)
+    return base64.b64encode(png.getvalue()).decode("ascii")
+
+
 def _draw_each_figure_once() -> None:
-    """In an IPython kernel with the inline backend, show each figure before pyplot redraws it.
+    """In an IPython kernel with the inline backend, draw each figure once, for its PNG.
 
     After every cell IPython runs its ``post_execute`` callbacks in the order they were
     registered. When pyplot first resolves the inline backend it registers its REPL hook
     (``matplotlib.pyplot._draw_all_if_interactive``) and then the backend's
     ``matplotlib_inline.backend_inline.flush_figures``. The hook draws every stale figure
-    onto its canvas, a render nothing shows; the flush then draws each figure again for its
-    PNG (``print_figure``) and closes it. Moving the flush in front of the hook leaves the
-    hook no figure to draw (closed, or not stale once shown), so each figure is drawn only
-    for its PNG. Outside IPython, or with another backend, this does nothing (IPython is
+    onto its canvas, a render nothing shows; the flush then shows each figure (its PNG) and
+    closes it. Moving the flush in front of the hook leaves the hook no figure to draw
+    (closed, or not stale once shown), so each figure is drawn only for its PNG, and
+    :func:`_png_drawn_once` (registered as the kernel's PNG formatter of figures) draws it
+    once for that. Outside IPython, or with another backend, this does nothing (IPython is
     never imported here).
 
     Each figure was drawn three times (the hook, then the two passes of ``print_figure``
-    with ``bbox_inches="tight"``), now twice; ``benchmarks/bench_figures.py`` times chapter
-    runs with and without this. The PNGs are the same bytes except where constrained layout
-    had not settled after two passes: some figures move by under a pixel.
+    with ``bbox_inches="tight"``), now once; ``benchmarks/bench_figures.py`` times chapter
+    runs with and without the reordering, ``benchmarks/bench_figure_png.py`` with and without
+    the formatter.
     """
     ipython = sys.modules.get("IPython")
     shell = ipython.get_ipython() if ipython is not None else None
@@ -74,6 +103,15 @@ def _draw_each_figure_once() -> None:
     flush = "matplotlib_inline.backend_inline.flush_figures"
     if hook in names and flush in names and names.index(flush) > names.index(hook):
         callbacks.insert(names.index(hook), callbacks.pop(names.index(flush)))
+    png = shell.display_formatter.formatters.get("image/png")
+    if png is None:
+        return
+    try:
+        shown = png.lookup_by_type(Figure)
+    except KeyError:  # the backend shows figures as something else
+        return
+    if getattr(shown, "func", None) is not _png_drawn_once:
+        png.for_type(Figure, functools.partial(_png_drawn_once, shown_before=shown))
 
 
 def apply_style() -> None:

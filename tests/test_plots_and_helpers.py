@@ -3,7 +3,10 @@ the chapter notebooks (plateau end, relief-valve dip, the thesis's best methods)
 
 from __future__ import annotations
 
+import base64
+import collections
 import re
+import struct
 
 import matplotlib
 import numpy as np
@@ -15,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from suspension_lib import (
     params,  # noqa: E402
+    plotting,  # noqa: E402
     thesis,  # noqa: E402
 )
 from suspension_lib.dampers import ForkDamperParams, ShockParams, fork, rig, tables  # noqa: E402
@@ -255,11 +259,12 @@ matplotlib.figure.Figure.draw = _counted
 """
 
 
-def test_a_figure_in_a_kernel_is_drawn_only_for_its_png():
+def test_a_figure_in_a_kernel_is_drawn_once_for_its_png():
     """In a Jupyter kernel (the inline backend) a figure of plotting.figure/figure3d is drawn
-    only by the PNG it is shown as, not first by pyplot's REPL hook (plotting's
-    _draw_each_figure_once). A plain pyplot figure before any of ours shows the hook's draw,
-    the one this saves."""
+    once, by the PNG it is shown as (plotting._png_drawn_once): not first by pyplot's REPL
+    hook (plotting's _draw_each_figure_once), nor twice with a tight box. A plain pyplot
+    figure before any of ours shows what this saves: the hook's draw, then the two passes of
+    IPython's tight box; its PNG is the tight box, ours the canvas."""
     import nbclient
     import nbformat
 
@@ -274,12 +279,68 @@ def test_a_figure_in_a_kernel_is_drawn_only_for_its_png():
     with kernel_sockets() as next_kernel:
         config = kernel_config(next_kernel())
         nbclient.NotebookClient(nb, kernel_name="python3", timeout=120, config=config).execute()
-    shown = [
-        sum("image/png" in out.get("data", {}) for out in cell.outputs) for cell in nb.cells[1:4]
+    pngs = [
+        [out["data"]["image/png"] for out in cell.outputs if "image/png" in out.get("data", {})]
+        for cell in nb.cells[1:4]
     ]
-    assert shown == [1, 1, 1]
+    assert [len(p) for p in pngs] == [1, 1, 1]
+    sizes = [struct.unpack(">II", base64.b64decode(p[0])[16:24]) for p in pngs]
+    assert sizes[1] == (640, 400) and sizes[2] == (640, 520), sizes  # the canvas, at 100 dpi
+    assert sizes[0] != (640, 480), sizes  # the plain figure's tight box, not its canvas
     draws = eval(nb.cells[4].outputs[0]["text"])  # noqa: S307 (our own print of a list)
-    by_hook = {label for label, hook in draws if hook}
-    assert by_hook == {"plain"}, draws
-    for label in ("ours", "ours3d"):
-        assert sum(1 for lab, _ in draws if lab == label) >= 1, draws
+    count = collections.Counter(label for label, _ in draws)
+    assert count == {"plain": 3, "ours": 1, "ours3d": 1}, draws
+    assert {label for label, hook in draws if hook} == {"plain"}, draws
+
+
+def _book_like_figures():
+    """Figures of :func:`plotting.figure` and :func:`plotting.figure3d` with what the book's
+    figures carry: titles, labels with mathtext, legends, log axes, two by two panels."""
+    fig, ax = plotting.figure()
+    ax.plot([0.1, 10.0], [1.0, 2.0], label="ours")
+    plotting.thesis_points(ax, [1.0, 5.0], [1.5, 1.8])
+    plotting.label(ax, "frequency f [Hz]", "transmissibility TR [-]", "Fig. 4.1")
+    ax.legend()
+    yield fig
+    fig, axes = plotting.figure(ncols=2, nrows=2)
+    for k, ax in enumerate(axes.flat):
+        ax.loglog([0.1, 100.0], [1e-4, 10.0**k], label=f"case {k}")
+        plotting.label(ax, "frequency f [Hz]", "PSD $S_z$ [m²/Hz]", f"panel {k}")
+        ax.legend(loc="lower left")
+    yield fig
+    fig, ax = plotting.figure3d()
+    ax.plot_surface(*np.meshgrid([0.0, 1.0], [0.0, 1.0]), np.ones((2, 2)))
+    ax.set_xlabel("frequency f [Hz]")
+    ax.set_ylabel("amplitude Y [mm]")
+    ax.set_zlabel("TR [-]")
+    ax.set_title("Fig. 4.2")
+    yield fig
+
+
+def test_constrained_figures_lie_inside_their_canvas():
+    """What _png_drawn_once relies on: constrained layout keeps every artist of a book-style
+    figure inside the canvas (the tight box IPython would crop to lies within it), so the
+    canvas as drawn loses nothing; its PNG is the canvas's size."""
+    for fig in _book_like_figures():
+        fig.canvas.draw()
+        box = fig.get_tightbbox(fig.canvas.get_renderer())
+        width, height = fig.get_size_inches()
+        assert box.x0 >= 0.0 and box.y0 >= 0.0, box
+        assert box.x1 <= width and box.y1 <= height, (box, width, height)
+        png = base64.b64decode(plotting._png_drawn_once(fig, shown_before=None))
+        assert struct.unpack(">II", png[16:24]) == (round(width * 100), round(height * 100))
+        plt.close(fig)
+
+
+def test_other_figures_are_shown_as_before():
+    """A figure without constrained layout, or without axes, goes to the formatter the
+    kernel had (IPython's tight box)."""
+    seen = []
+    for fig in (plt.figure(), plt.figure(layout="tight")):
+        fig.add_subplot().plot([0, 1])
+        assert plotting._png_drawn_once(fig, shown_before=seen.append) is None
+        plt.close(fig)
+    empty = plt.figure(layout="constrained")
+    assert plotting._png_drawn_once(empty, shown_before=seen.append) is None
+    plt.close(empty)
+    assert len(seen) == 3

@@ -3,6 +3,7 @@ own, finds its bundled data and notebooks from a working folder outside the repo
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import shutil
@@ -95,9 +96,11 @@ def test_params_list_from_outside_the_repository(installed, tmp_path):
     assert {"optf", "optt", "existing_design", "stochastic"} <= set(done.stdout.split())
 
 
+@functools.cache
 def _cache_path(site: Path | None) -> Path:
     """The numba cache folder of the engine's compiled functions, of the installed copy at
-    ``site`` or (None) of this checkout."""
+    ``site`` or (None) of this checkout (asked once per folder: each answer is a Python
+    process that imports the engine, about 0.6 s)."""
     code = "from suspension_lib.model._engine import harmonic_case as f; print(f._cache.cache_path)"
     env = {k: v for k, v in os.environ.items() if not k.startswith("SUSPENSION_")}
     if site is not None:
