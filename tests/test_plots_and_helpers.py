@@ -303,13 +303,13 @@ def _book_like_figures():
     ax.legend()
     yield fig
     fig, axes = plotting.figure(ncols=2, nrows=2)
+    axes[1, 1].loglog([0.1, 100.0], [1e-4, 10.0], label="case")
     for k, ax in enumerate(axes.flat):
-        ax.loglog([0.1, 100.0], [1e-4, 10.0**k], label=f"case {k}")
         plotting.label(ax, "frequency f [Hz]", "PSD $S_z$ [m²/Hz]", f"panel {k}")
-        ax.legend(loc="lower left")
+    axes[1, 1].legend(loc="lower left")
     yield fig
     fig, ax = plotting.figure3d()
-    ax.plot_surface(*np.meshgrid([0.0, 1.0], [0.0, 1.0]), np.ones((2, 2)))
+    ax.plot([0.0, 1.0], [0.0, 1.0], [0.0, 1.0])
     ax.set_xlabel("frequency f [Hz]")
     ax.set_ylabel("amplitude Y [mm]")
     ax.set_zlabel("TR [-]")
