@@ -65,6 +65,9 @@ html: install
 ## kernels' zygote can load the compiled engine once for all its kernels (numba would pick
 ## GNU OpenMP, which does not; the engine's results do not depend on the layer or the
 ## thread count, tests/test_engine_lanes.py).
+## Two workers, one a core: three (to fill the moments both wait on a kernel or a socket) were
+## no faster, 175.5-188.7 s against 172.3-189.9 s (medians 187.8 and 186.5 s, three runs each,
+## alternated, 2026-12-25): the third worker's collection and kernel zygote cost what it fills.
 XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 TEST_ENV := SUSPENSION_RESULTS_DIR=$(CURDIR)/_build/nbval-results NUMBA_NUM_THREADS=1 \
 	NUMBA_THREADING_LAYER=workqueue PYTHONDONTWRITEBYTECODE=
