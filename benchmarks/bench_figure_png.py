@@ -24,25 +24,16 @@ Usage::
 
 from __future__ import annotations
 
-import argparse
 import ast
 import base64
-import contextlib
-import json
-import os
 import struct
 import sys
-import tempfile
 from pathlib import Path
 
 import nbformat
-import papermill
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _round_robin import round_robin  # noqa: E402
-
-from suspension_lib.reproduction import chapters  # noqa: E402
-from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets  # noqa: E402
+from _chapter_paths import both, compare_paths, timing_text, write_report  # noqa: E402
 
 CHAPTERS = ("ch3", "ch4", "ch7")
 PATHS = ("tight box (before)", "drawn once (ours)")
@@ -87,58 +78,17 @@ def _outcome(nb: nbformat.NotebookNode) -> dict:
 
 
 def main(argv: list[str] | None = None) -> dict:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--json", type=Path, default=None)
-    args = parser.parse_args(argv)
-    state = {"path": PATHS[1]}
-    with tempfile.TemporaryDirectory() as tmp:
-        os.environ["SUSPENSION_RESULTS_DIR"] = tmp
-        sources = {}
-        for key in CHAPTERS:
-            source = chapters.get(key).source
-            for path, first in zip(PATHS, (TIME_FIGURES + SWITCH_OFF, TIME_FIGURES), strict=True):
-                nb = nbformat.read(source, as_version=4)
-                nb.cells.insert(0, nbformat.v4.new_code_cell(first))
-                nb.cells.append(nbformat.v4.new_code_cell(PRINT_FIGURES))
-                sources[(key, path)] = Path(tmp) / f"{path.split()[0]}-{source.name}"
-                nbformat.write(nb, sources[(key, path)])
-
-        def load(key: str):
-            def run() -> dict:
-                out = Path(tmp) / f"out-{key}.ipynb"
-                with kernel_sockets() as next_kernel:  # as the pipeline starts its kernels
-                    nb = papermill.execute_notebook(
-                        str(sources[(key, state["path"])]), str(out), kernel_name="python3",
-                        progress_bar=False, cwd=tmp, config=kernel_config(next_kernel()),
-                    )  # fmt: skip
-                return _outcome(nb)
-
-            return run
-
-        @contextlib.contextmanager
-        def path_context(path: str):
-            state["path"] = path
-            yield
-
-        results, medians = round_robin(
-            {key: load(key) for key in CHAPTERS}, PATHS, path_context, args.repeats
-        )
+    cells = dict(zip(PATHS, (TIME_FIGURES + SWITCH_OFF, TIME_FIGURES), strict=True))
+    args, runs = compare_paths(__doc__, 3, argv, CHAPTERS, cells, PRINT_FIGURES, _outcome)
     rows = {}
-    for key in CHAPTERS:
-        before, ours = results[(key, PATHS[0])], results[(key, PATHS[1])]
-        m = medians[key]
+    for key, before, ours, timing in runs:
         rows[key] = {
-            "before_s": m[PATHS[0]],
-            "ours_s": m[PATHS[1]],
-            "ratio": m[PATHS[1]] / m[PATHS[0]],
+            **timing,
             "figures": len(ours["sizes"]),
-            "figures_s": {"before": before["figures_s"], "ours": ours["figures_s"]},
-            "sizes": {"before": before["sizes"], "ours": ours["sizes"]},
+            **both(before, ours, "figures_s", "sizes"),
         }
         print(
-            f"{key}: run before {m[PATHS[0]]:6.2f} s, ours {m[PATHS[1]]:6.2f} s "
-            f"(ratio {rows[key]['ratio']:.3f}); {len(ours['sizes'])} figures, formatted in "
+            timing_text(key, timing) + f"; {len(ours['sizes'])} figures, formatted in "
             f"{before['figures_s']:.2f} s -> {ours['figures_s']:.2f} s (warm-up run); pixels "
             f"{before['sizes'][0]} -> {ours['sizes'][0]} (first figure)"
         )
@@ -152,11 +102,7 @@ def main(argv: list[str] | None = None) -> dict:
         f"a papermill execution in a fresh kernel); figures {fig_before:.2f} s -> "
         f"{fig_ours:.2f} s, ratio {fig_ours / fig_before:.3f} (warm-up runs)"
     )
-    report = {"chapters": rows, "repeats": args.repeats,
-              "numba_threads": os.environ.get("NUMBA_NUM_THREADS")}  # fmt: skip
-    if args.json is not None:
-        args.json.write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
-    return report
+    return write_report(rows, args)
 
 
 if __name__ == "__main__":

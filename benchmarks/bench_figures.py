@@ -26,24 +26,15 @@ Usage::
 
 from __future__ import annotations
 
-import argparse
 import ast
-import contextlib
 import hashlib
-import json
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 import nbformat
-import papermill
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _round_robin import round_robin  # noqa: E402
-
-from suspension_lib.reproduction import chapters  # noqa: E402
-from suspension_lib.reproduction.kernels import kernel_config, kernel_sockets  # noqa: E402
+from _chapter_paths import both, compare_paths, timing_text, write_report  # noqa: E402
 
 CHAPTERS = ("ch2", "ch4", "ch7")
 PATHS = ("redrawn (before)", "drawn once (ours)")
@@ -85,61 +76,19 @@ def _outcome(nb: nbformat.NotebookNode) -> dict:
 
 
 def main(argv: list[str] | None = None) -> dict:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=2)
-    parser.add_argument("--json", type=Path, default=None)
-    args = parser.parse_args(argv)
-    state = {"path": PATHS[1]}
-    with tempfile.TemporaryDirectory() as tmp:
-        os.environ["SUSPENSION_RESULTS_DIR"] = tmp
-        sources = {}
-        for key in CHAPTERS:
-            source = chapters.get(key).source
-            for path, first in zip(PATHS, (COUNT_DRAWS + SWITCH_OFF, COUNT_DRAWS), strict=True):
-                nb = nbformat.read(source, as_version=4)
-                nb.cells.insert(0, nbformat.v4.new_code_cell(first))
-                nb.cells.append(nbformat.v4.new_code_cell(PRINT_DRAWS))
-                sources[(key, path)] = Path(tmp) / f"{path.split()[0]}-{source.name}"
-                nbformat.write(nb, sources[(key, path)])
-
-        def load(key: str):
-            def run() -> dict:
-                out = Path(tmp) / f"out-{key}.ipynb"
-                with kernel_sockets() as next_kernel:  # as the pipeline starts its kernels
-                    nb = papermill.execute_notebook(
-                        str(sources[(key, state["path"])]), str(out), kernel_name="python3",
-                        progress_bar=False, cwd=tmp, config=kernel_config(next_kernel()),
-                    )  # fmt: skip
-                return _outcome(nb)
-
-            return run
-
-        @contextlib.contextmanager
-        def path_context(path: str):
-            state["path"] = path
-            yield
-
-        results, medians = round_robin(
-            {key: load(key) for key in CHAPTERS}, PATHS, path_context, args.repeats
-        )
+    cells = dict(zip(PATHS, (COUNT_DRAWS + SWITCH_OFF, COUNT_DRAWS), strict=True))
+    args, runs = compare_paths(__doc__, 2, argv, CHAPTERS, cells, PRINT_DRAWS, _outcome)
     rows = {}
-    for key in CHAPTERS:
-        before, ours = results[(key, PATHS[0])], results[(key, PATHS[1])]
+    for key, before, ours, timing in runs:
         same = sum(a == b for a, b in zip(before["pngs"], ours["pngs"], strict=True))
-        m = medians[key]
         rows[key] = {
-            "before_s": m[PATHS[0]],
-            "ours_s": m[PATHS[1]],
-            "ratio": m[PATHS[1]] / m[PATHS[0]],
+            **timing,
             "figures": len(ours["pngs"]),
             "same_png_bytes": same,
-            "draws": {"before": before["draws"], "ours": ours["draws"]},
-            "draws_by_hook": {"before": before["draws_by_hook"], "ours": ours["draws_by_hook"]},
-            "draw_s": {"before": before["draw_s"], "ours": ours["draw_s"]},
+            **both(before, ours, "draws", "draws_by_hook", "draw_s"),
         }
         print(
-            f"{key}: run before {m[PATHS[0]]:6.2f} s, ours {m[PATHS[1]]:6.2f} s "
-            f"(ratio {rows[key]['ratio']:.3f}); {len(ours['pngs'])} figures, "
+            timing_text(key, timing) + f"; {len(ours['pngs'])} figures, "
             f"{same} the same PNG bytes; draws {before['draws']} -> {ours['draws']} "
             f"({before['draws_by_hook']} -> {ours['draws_by_hook']} by the REPL hook), "
             f"drawing {before['draw_s']:.2f} s -> {ours['draw_s']:.2f} s (warm-up run)"
@@ -151,11 +100,7 @@ def main(argv: list[str] | None = None) -> dict:
         f"{total_ours / total_before:.3f} (medians of {args.repeats}, alternated; wall time "
         "of a papermill execution in a fresh kernel, NUMBA_NUM_THREADS as set)"
     )
-    report = {"chapters": rows, "repeats": args.repeats,
-              "numba_threads": os.environ.get("NUMBA_NUM_THREADS")}  # fmt: skip
-    if args.json is not None:
-        args.json.write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
-    return report
+    return write_report(rows, args)
 
 
 if __name__ == "__main__":
