@@ -80,12 +80,12 @@ def test_params_show_text_and_set():
         (("run", "ch2", "-p", "travel_max_mm", "far"), ("travel_max_mm: expected a float",)),
     ],
 )
-def test_bad_input_is_one_line_exit_2(args, fragments, tmp_path, capfd):
+def test_bad_input_is_one_line_exit_2(args, fragments, tmp_path, capfd, monkeypatch):
     """In this process (:func:`support.cli.run_main`); the console's own exit with a usage
     error is the subprocess of the two tests below."""
     before = sorted(p.name for p in (book_dir() / "results").iterdir())
     cwd = tmp_path if args[0] == "run" else ROOT_DIR
-    done = run_main(capfd, *args, cwd=cwd, drop_env=("SUSPENSION_RESULTS_DIR",))
+    done = run_main(capfd, monkeypatch, *args, cwd=cwd, drop_env=("SUSPENSION_RESULTS_DIR",))
     assert_usage_error(done, *fragments)
     assert not (tmp_path / "runs").exists()  # nothing written
     assert sorted(p.name for p in (book_dir() / "results").iterdir()) == before

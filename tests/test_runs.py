@@ -81,10 +81,12 @@ def test_relative_paths_resolve_against_the_callers_folder(tmp_path):
         (["-p", "results_path", "x.json"], ("not a parameter",)),
     ],
 )
-def test_bad_run_input_is_one_line_and_starts_nothing(tmp_path, args, fragments, capfd):
+def test_bad_run_input_is_one_line_and_starts_nothing(
+    tmp_path, args, fragments, capfd, monkeypatch
+):
     """In this process (:func:`support.cli.run_main`); the tests below run the console."""
     out = tmp_path / "out"
-    done = run_main(capfd, "run", "ch4", *args, "--out", str(out), cwd=tmp_path,
+    done = run_main(capfd, monkeypatch, "run", "ch4", *args, "--out", str(out), cwd=tmp_path,
                     drop_env=("SUSPENSION_RESULTS_DIR",))  # fmt: skip
     one_line(done, 2, *fragments)
     assert not out.exists()

@@ -10,36 +10,28 @@ start-up) is checked by the tests that start ``python -m suspension_lib.cli.main
 
 from __future__ import annotations
 
-import os
 import subprocess
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
+
+import pytest
 
 from suspension_lib.cli.main import main
 
 
-@contextmanager
-def _within(cwd: Path, environ: dict[str, str]) -> Iterator[None]:
-    before_cwd, before_env = os.getcwd(), dict(os.environ)
-    os.chdir(cwd)
-    os.environ.clear()
-    os.environ.update(environ)
-    try:
-        yield
-    finally:
-        os.chdir(before_cwd)
-        os.environ.clear()
-        os.environ.update(before_env)
-
-
-def run_main(capfd, *args: str, cwd: Path, drop_env: tuple[str, ...] = ()):
-    """``suspension ARGS`` in folder ``cwd`` without the variables ``drop_env``, as a
-    :class:`subprocess.CompletedProcess` (what :func:`main` printed on the file descriptors
-    1 and 2, and its status)."""
+def run_main(
+    capfd: pytest.CaptureFixture,
+    monkeypatch: pytest.MonkeyPatch,
+    *args: str,
+    cwd: Path,
+    drop_env: tuple[str, ...] = (),
+) -> subprocess.CompletedProcess:
+    """``suspension ARGS`` in folder ``cwd`` without the variables ``drop_env`` (for the
+    rest of the test, through ``monkeypatch``), as a :class:`subprocess.CompletedProcess`
+    (what :func:`main` printed on the file descriptors 1 and 2, and its status)."""
+    monkeypatch.chdir(cwd)
+    for name in drop_env:
+        monkeypatch.delenv(name, raising=False)
     capfd.readouterr()
-    environ = {k: v for k, v in os.environ.items() if k not in drop_env}
-    with _within(cwd, environ):
-        code = main(list(args))
+    code = main(list(args))
     out = capfd.readouterr()
     return subprocess.CompletedProcess(["suspension", *args], code, out.out, out.err)
