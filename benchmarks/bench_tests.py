@@ -18,7 +18,11 @@ empty numba cache: a fresh clone, as CI has; the baseline first), then ``--round
 rounds alternate the order (A B, B A, ...), so that the machine's drift falls on both. It
 prints every run, the fresh times, the warm medians and their ratio, and the goals of issue
 #15 (<= 5 min fresh, <= 3 min warm). Two clones and 2 + 2 x rounds suites: about 30 min on
-2 cores with the default 2 rounds. The machine's noise is about ±10 % between runs.
+2 cores with the default 2 rounds. The machine's noise is about ±10 % between runs, and its
+slow phases make the same suite up to 1.3 times as long (ch6 under nbval 66.7-98 s, the same
+code): every suite is therefore bracketed by a *host probe* (:func:`host_probe`, a fixed
+workload on both cores from this checkout's ``.venv``, before and after it), printed with the
+run, so that runs at the same speed of the machine can be told from the others.
 """
 
 from __future__ import annotations
@@ -38,6 +42,40 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 GOAL_WARM_S = 180.0
 GOAL_FRESH_S = 300.0
+
+
+#: The host probe's workload, one process a core: the engine (the 16 x 40 optf surface, one
+#: thread) and plain Python, as the suite mixes them; prints its seconds (imports excluded).
+PROBE = """
+import time
+from suspension_lib import params
+from suspension_lib.model import harmonic
+system = params.load("optf").system
+amps, freqs = [0.00635 * (k + 1) for k in range(16)], [0.5 + 0.25 * k for k in range(40)]
+harmonic.surface(system, amps, freqs)
+t0 = time.perf_counter()
+for _ in range(12):
+    harmonic.surface(system, amps, freqs)
+total = 0
+for i in range(6_000_000):
+    total += i * i % 7
+print(time.perf_counter() - t0)
+"""
+
+
+def host_probe() -> float:
+    """Seconds of :data:`PROBE` (the mean of two copies run at once, one a core), from this
+    checkout's ``.venv`` whatever is measured: the speed of the machine at that moment
+    (1.75-1.90 s on the 2-core machine, 2026-12-25 03:20 UTC, a fast phase)."""
+    python = ROOT / ".venv" / "bin" / "python"
+    env = dict(os.environ, NUMBA_NUM_THREADS="1")
+    procs = [
+        subprocess.Popen([str(python), "-c", PROBE], cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                         text=True)  # fmt: skip
+        for _ in range(2)
+    ]
+    seconds = [float(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
+    return statistics.mean(seconds)
 
 
 def summarize(folder: Path, top: int) -> dict:
@@ -62,14 +100,17 @@ def run_suite(root: Path, top: int, extra_env: dict[str, str] | None = None) -> 
         env["PYTEST_ADDOPTS"] = " ".join(
             filter(None, [env.get("PYTEST_ADDOPTS"), "-p _unit_timer"])
         )
+        before = host_probe()
         t0 = time.perf_counter()
         done = subprocess.run(["make", "test"], cwd=root, env=env, capture_output=True, text=True)
         wall = time.perf_counter() - t0
+        after = host_probe()
         report = summarize(Path(tmp), top)
     tail = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else ""
     m = re.search(r" in ([0-9.]+)s", tail)
     report.update(
         make_test_s=wall,
+        host_probe_s=[before, after],
         pytest_s=float(m.group(1)) if m else None,
         summary=tail,
         returncode=done.returncode,
@@ -79,10 +120,16 @@ def run_suite(root: Path, top: int, extra_env: dict[str, str] | None = None) -> 
     return report
 
 
+def probe_text(report: dict) -> str:
+    """The host probes around a suite, as printed."""
+    before, after = report["host_probe_s"]
+    return f"host probe {before:.2f} s before, {after:.2f} s after"
+
+
 def print_suite(report: dict) -> None:
     """The printout of one suite: times, the workers' busy time, the longest units."""
     print(f"make test: {report['make_test_s']:.1f} s (exit {report['returncode']}); "
-          f"pytest: {report['summary']}")  # fmt: skip
+          f"pytest: {report['summary']}; {probe_text(report)}")  # fmt: skip
     print("worker busy: " + ", ".join(f"{w} {s:.0f} s" for w, s in report["workers_s"].items())
           + f"; sum {report['sum_s']:.0f} s")  # fmt: skip
     for unit, seconds in report["units_s"].items():
@@ -107,7 +154,7 @@ def against_baseline(rev: str, rounds: int, top: int) -> dict:
             runs[name].append(report)
             print(f"{report['kind']:5s} {name}: make test {report['make_test_s']:.1f} s, "
                   f"pytest {report['pytest_s']} s, workers' busy time {report['sum_s']:.0f} s, "
-                  f"exit {report['returncode']}", flush=True)  # fmt: skip
+                  f"exit {report['returncode']}; {probe_text(report)}", flush=True)  # fmt: skip
     label = {"A": f"baseline {rev}", "B": f"HEAD {head[:7]}"}
     summary = {}
     for name in ("A", "B"):

@@ -35,11 +35,20 @@ print(json.dumps({
 """
 
 
+def _no_numba_cache(folder: str, names: list[str]) -> list[str]:
+    """What the copy leaves out: numba's caches (the digest folders and any index or data
+    file), so that every probe starts with none. Python's bytecode stays: with it a probe
+    imports the package in 0.46 s instead of 0.53-0.78 s (it would compile every module's
+    source again, as ``PYTHONDONTWRITEBYTECODE`` writes no .pyc), and it is valid for the copy
+    (``copytree`` keeps the sources' times; an edited source is compiled again)."""
+    return [n for n in names if n.startswith("model-") or n.endswith((".nbi", ".nbc"))]
+
+
 @pytest.fixture
 def package_copy(tmp_path: Path) -> Path:
-    """A copy of the package without any cache, importable from the returned folder."""
+    """A copy of the package without any numba cache, importable from the returned folder."""
     root = tmp_path / "site"
-    shutil.copytree(PACKAGE, root / "suspension_lib", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(PACKAGE, root / "suspension_lib", ignore=_no_numba_cache)
     return root
 
 
@@ -73,7 +82,7 @@ def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
 def test_importing_writes_and_deletes_nothing_in_the_package(package_copy):
     # A stale cache of the old layout (what the former guard deleted at import) stays put.
     stale = package_copy / "suspension_lib" / "model" / "__pycache__"
-    stale.mkdir()
+    stale.mkdir(exist_ok=True)  # it holds the copied bytecode
     (stale / "_engine.harmonic_case-481.py311.nbi").write_bytes(b"stale")
     before = _snapshot(package_copy)
     _probe(package_copy)
