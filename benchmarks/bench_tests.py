@@ -70,8 +70,9 @@ def host_probe() -> float:
     python = ROOT / ".venv" / "bin" / "python"
     env = dict(os.environ, NUMBA_NUM_THREADS="1")
     procs = [
-        subprocess.Popen([str(python), "-c", PROBE], cwd=ROOT, env=env, stdout=subprocess.PIPE,
-                         text=True)  # fmt: skip
+        subprocess.Popen(
+            [str(python), "-c", PROBE], cwd=ROOT, env=env, stdout=subprocess.PIPE, text=True
+        )  # fmt: skip
         for _ in range(2)
     ]
     seconds = [float(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
