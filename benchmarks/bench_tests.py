@@ -68,6 +68,9 @@ def host_probe() -> float:
     checkout's ``.venv`` whatever is measured: the speed of the machine at that moment
     (1.75-1.90 s on the 2-core machine, 2026-12-25 03:20 UTC, a fast phase)."""
     python = ROOT / ".venv" / "bin" / "python"
+    if not python.is_file():
+        raise SystemExit(f"bench_tests.py: the host probe runs in {python.parent.parent}: "
+                         "make install first")  # fmt: skip
     env = dict(os.environ, NUMBA_NUM_THREADS="1")
     procs = [
         subprocess.Popen(
