@@ -259,6 +259,11 @@ matplotlib.figure.Figure.draw = _counted
 """
 
 
+def _png_pixels(data: str) -> tuple[int, int]:
+    """Width and height in pixels of a base64 PNG (its IHDR chunk)."""
+    return struct.unpack(">II", base64.b64decode(data)[16:24])
+
+
 def test_a_figure_in_a_kernel_is_drawn_once_for_its_png():
     """In a Jupyter kernel (the inline backend) a figure of plotting.figure/figure3d is drawn
     once, by the PNG it is shown as (plotting._png_drawn_once): not first by pyplot's REPL
@@ -284,7 +289,7 @@ def test_a_figure_in_a_kernel_is_drawn_once_for_its_png():
         for cell in nb.cells[1:4]
     ]
     assert [len(p) for p in pngs] == [1, 1, 1]
-    sizes = [struct.unpack(">II", base64.b64decode(p[0])[16:24]) for p in pngs]
+    sizes = [_png_pixels(p[0]) for p in pngs]
     assert sizes[1] == (640, 400) and sizes[2] == (640, 520), sizes  # the canvas, at 100 dpi
     assert sizes[0] != (640, 480), sizes  # the plain figure's tight box, not its canvas
     draws = eval(nb.cells[4].outputs[0]["text"])  # noqa: S307 (our own print of a list)
@@ -327,8 +332,8 @@ def test_constrained_figures_lie_inside_their_canvas():
         width, height = fig.get_size_inches()
         assert box.x0 >= 0.0 and box.y0 >= 0.0, box
         assert box.x1 <= width and box.y1 <= height, (box, width, height)
-        png = base64.b64decode(plotting._png_drawn_once(fig, shown_before=None))
-        assert struct.unpack(">II", png[16:24]) == (round(width * 100), round(height * 100))
+        png = plotting._png_drawn_once(fig, shown_before=None)
+        assert _png_pixels(png) == (round(width * 100), round(height * 100))
         plt.close(fig)
 
 
