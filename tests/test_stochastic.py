@@ -232,11 +232,15 @@ def test_compiled_damping_fixed_point_is_bit_identical_to_python(energy, monkeyp
 
 def test_compiled_harmonic_loop_is_bit_identical_to_python(stochastic, monkeypatch):
     """The compiled loop of the harmonic iterations (the fixed points and the stiffness
-    updates between them) against the same loop run by Python with NumPy's
-    ``energy_stiffness`` and ``force_stiffness`` (the loop before it was compiled): the same
-    outcome, iteration and bits of c and k at 800 random lines of all four harmonic methods,
-    with and without the air, under both tolerances, every outcome but the denominator cap
-    reached."""
+    updates between them) against the same loop run by Python: the same outcome, iteration
+    and bits of c and k at 800 random lines of all four harmonic methods, with and without the
+    air, under both tolerances, every outcome but the denominator cap reached.
+
+    Every stiffness update of the Python run is also checked against NumPy's
+    ``energy_stiffness`` and ``force_stiffness`` (the laws the loop used before it was
+    compiled): the same bits, except where NumPy's ``log1p`` is not the C library's (NumPy's
+    AVX-512 code, on processors that have it, differs from it by one unit in the last place in
+    about 6 % of arguments), where the energy law may differ by two units in the last place."""
     import dataclasses
 
     base = NonlinearTerms.from_params(stochastic)
@@ -268,10 +272,21 @@ def test_compiled_harmonic_loop_is_bit_identical_to_python(stochastic, monkeypat
         energy = method in ("HLEM", "DHLEM")
         law = linearization.energy_stiffness if energy else linearization.force_stiffness
 
-        def numpy_stiffness(_energy, z, *_air, t=terms, f=law):
-            return float(f(z, t))
+        def checked_stiffness(energy, z, *air, t=terms, f=law):
+            k = linearization._stiffness_update(energy, z, *air)
+            k_numpy = float(f(z, t))
+            u2 = (t.air_area_m2 * z / t.air_volume_m3) ** 2
+            if not energy or not 0.0 < u2 < 1.0 or z <= 0.0:
+                same_log1p = True
+            else:
+                same_log1p = float(np.log1p(np.asarray(-u2))) == math.log1p(-u2)
+            if same_log1p:
+                assert np.float64(k).tobytes() == np.float64(k_numpy).tobytes(), (z, k, k_numpy)
+            else:
+                assert abs(k - k_numpy) <= 2.0 * np.spacing(k), (z, k, k_numpy)
+            return k
 
-        monkeypatch.setattr(linearization, "_stiffness_compiled", numpy_stiffness)
+        monkeypatch.setattr(linearization, "_stiffness_compiled", checked_stiffness)
         expected = linearization._harmonic_iteration(method, terms, omega, amp, tol)
         assert got[2:] == expected[2:], (method, got, expected)
         assert np.float64(got[:2]).tobytes() == np.float64(expected[:2]).tobytes(), (got, expected)
