@@ -232,15 +232,11 @@ def test_compiled_damping_fixed_point_is_bit_identical_to_python(energy, monkeyp
 
 def test_compiled_harmonic_loop_is_bit_identical_to_python(stochastic, monkeypatch):
     """The compiled loop of the harmonic iterations (the fixed points and the stiffness
-    updates between them) against the same loop run by Python: the same outcome, iteration
-    and bits of c and k at 800 random lines of all four harmonic methods, with and without the
-    air, under both tolerances, every outcome but the denominator cap reached.
-
-    Every stiffness update of the Python run is also checked against NumPy's
-    ``energy_stiffness`` and ``force_stiffness`` (the laws the loop used before it was
-    compiled): the same bits, except where NumPy's ``log1p`` is not the C library's (NumPy's
-    AVX-512 code, on processors that have it, differs from it by one unit in the last place in
-    about 6 % of arguments), where the energy law may differ by two units in the last place."""
+    updates between them) against the same loop run by Python with NumPy's
+    ``energy_stiffness`` and ``force_stiffness`` (the loop before it was compiled): the same
+    outcome, iteration and bits of c and k at 800 random lines of all four harmonic methods,
+    with and without the air, under both tolerances, every outcome but the denominator cap
+    reached."""
     import dataclasses
 
     base = NonlinearTerms.from_params(stochastic)
@@ -272,21 +268,10 @@ def test_compiled_harmonic_loop_is_bit_identical_to_python(stochastic, monkeypat
         energy = method in ("HLEM", "DHLEM")
         law = linearization.energy_stiffness if energy else linearization.force_stiffness
 
-        def checked_stiffness(energy, z, *air, t=terms, f=law):
-            k = linearization._stiffness_update(energy, z, *air)
-            k_numpy = float(f(z, t))
-            u2 = (t.air_area_m2 * z / t.air_volume_m3) ** 2
-            if not energy or not 0.0 < u2 < 1.0 or z <= 0.0:
-                same_log1p = True
-            else:
-                same_log1p = float(np.log1p(np.asarray(-u2))) == math.log1p(-u2)
-            if same_log1p:
-                assert np.float64(k).tobytes() == np.float64(k_numpy).tobytes(), (z, k, k_numpy)
-            else:
-                assert abs(k - k_numpy) <= 2.0 * np.spacing(k), (z, k, k_numpy)
-            return k
+        def numpy_stiffness(_energy, z, *_air, t=terms, f=law):
+            return float(f(z, t))
 
-        monkeypatch.setattr(linearization, "_stiffness_compiled", checked_stiffness)
+        monkeypatch.setattr(linearization, "_stiffness_compiled", numpy_stiffness)
         expected = linearization._harmonic_iteration(method, terms, omega, amp, tol)
         assert got[2:] == expected[2:], (method, got, expected)
         assert np.float64(got[:2]).tobytes() == np.float64(expected[:2]).tobytes(), (got, expected)
@@ -456,3 +441,43 @@ def test_sm50_duration_runs_five_seconds_plus_the_windows(linear):
     np.testing.assert_array_equal(true.periods, [10 + 5, 38 + 5])
     acc, _ = exact_linear(linear.mass_kg, C_LIN, linear.spring_rate_N_per_m, sp.frequencies_hz, 1.0)
     np.testing.assert_allclose(true.ms_acceleration, acc, rtol=2e-2)  # transient decayed
+
+
+#: Prints the bits of SLEM's and SLFM's coefficients and spectra for two cases, field spectrum.
+_SL_BITS = """
+from suspension_lib.params import ParameterSet
+from suspension_lib.stochastic import linearization, spectra
+system, spectrum = ParameterSet.load("stochastic").system, spectra.load("field")
+for method in ("SLEM", "SLFM"):
+    for case in ("quadratic", "coulomb", "all"):
+        r = linearization.linearize(system, spectrum, method, case=case)
+        for a in (r.equivalent_damping_N_s_per_m, r.equivalent_stiffness_N_per_m,
+                  r.ms_acceleration, r.rms_displacement_m):
+            print(a.tobytes().hex())
+"""
+
+
+def test_sl_methods_give_the_same_bits_with_and_without_numpys_avx512():
+    """SLEM and SLFM take the C library's log1p, log10 and pow (``linearization._libm``), not
+    NumPy's loops, which use AVX-512 code on a processor that has it (one unit in the last
+    place off the C library in a few per cent of the arguments) and the C library without:
+    the same bits in a process whose NumPy is kept from its AVX-512 code
+    (``NPY_DISABLE_CPU_FEATURES``, NumPy 2.4's names of the x86-64 AVX-512 groups) as in
+    one that uses what the processor has. On a processor without AVX-512 both runs are
+    NumPy's ordinary code and the test checks nothing beyond determinism."""
+    import os
+    import subprocess
+    import sys
+
+    runs = []
+    for disable in ("", "X86_V4 AVX512_ICL AVX512_SPR"):
+        env = {k: v for k, v in os.environ.items() if k != "NPY_DISABLE_CPU_FEATURES"}
+        if disable:
+            env["NPY_DISABLE_CPU_FEATURES"] = disable
+        done = subprocess.run(
+            [sys.executable, "-W", "ignore", "-c", _SL_BITS],
+            env=env, capture_output=True, text=True, timeout=120,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        runs.append(done.stdout.split())
+    assert len(runs[0]) == 24 and runs[0] == runs[1]

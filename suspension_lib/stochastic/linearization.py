@@ -404,6 +404,38 @@ def force_damping(
                           q, f, lam)  # fmt: skip
 
 
+# NumPy's own loops for the transcendental functions (log1p, log10, power of a non-square
+# exponent ...) take AVX-512 code on a processor that has it, and that code differs from the
+# C library's by one unit in the last place in a few per cent of the arguments (on an AMD EPYC
+# with AVX-512: log1p in 6 %, exp in 4.5 %); without AVX-512 NumPy calls the C library. The
+# least-squares searches of SLEM and SLFM turn such a unit into a change in the eighth digit
+# of the book's errors (Table 7.1 SLEM quadratic 0.57150928 against 0.57150927). Where the
+# methods need them they take the C library's functions element by element (``_libm``), as
+# numba's compiled loops do, so that the results are the same bits on every processor. Their
+# arrays are the spectrum's 40 lines (a few microseconds each).
+def _libm(function: Callable[[float], float], x: Any) -> np.ndarray:
+    """``function`` (the C library's, from :mod:`math`) at every element of ``x``, as floats."""
+    a = np.asarray(x, float)
+    return np.fromiter(map(function, a.ravel().tolist()), float, a.size).reshape(a.shape)
+
+
+def _log1p(x: float) -> float:
+    """The C library's ``log1p``, with NumPy's ``-inf`` at -1 and NaN below it."""
+    return math.log1p(x) if x > -1.0 else (-math.inf if x == -1.0 else math.nan)
+
+
+def _cube(x: float) -> float:
+    """The C library's ``pow(x, 3.0)`` (NumPy's ``x ** 3`` without AVX-512)."""
+    return x**3.0
+
+
+def _geomspace(lo: float, hi: float, n: int) -> np.ndarray:
+    """``np.geomspace(lo, hi, n)`` for 0 < lo < hi with the C library's ``log10`` and ``pow``."""
+    grid = _libm(lambda e: 10.0**e, np.linspace(math.log10(lo), math.log10(hi), n))
+    grid[0], grid[-1] = lo, hi
+    return grid
+
+
 def _force_law(v: Any, quadratic: float, coulomb: float, laminar: float) -> Any:
     """The law of :func:`force_damping` at the rms relative velocity ``v`` (floats or arrays)."""
     return laminar + quadratic * v + coulomb / v
@@ -429,7 +461,7 @@ def energy_stiffness(amplitude_m: float | np.ndarray, terms: NonlinearTerms) -> 
     u2 = (terms.air_area_m2 * z / terms.air_volume_m3) ** 2
     tangent = terms.air_stiffness_N_per_m
     with np.errstate(divide="ignore", invalid="ignore"):
-        air = np.where(z > 0.0, -terms.gas_constant_J * np.log1p(-u2) / z**2, tangent)
+        air = np.where(z > 0.0, -terms.gas_constant_J * _libm(_log1p, -u2) / z**2, tangent)
     return terms.spring_rate_N_per_m + np.where(u2 < 1.0, air, np.inf)
 
 
@@ -845,7 +877,7 @@ def _grid_start(
     grid, the response vanishing as c grows) the start is the shoulder of the objective, the
     point of least slope in ``log c``, and ``found`` is ``False``.
     """
-    grid = np.geomspace(lo, hi, n)
+    grid = _geomspace(lo, hi, n)
     values = np.array([objective(float(c)) for c in grid])
     interior = [
         i for i in range(1, n - 1) if values[i] <= values[i - 1] and values[i] <= values[i + 1]
@@ -884,7 +916,7 @@ def _sl_method(
         if energy:
             # SHL50 loop 70, each line with its own ω (deviation 2):
             # [(Ż²/ω)(c − L − 8TŻ/(3π) − 4F/(πŻ))]², written without dividing by Ż
-            r = (zdot**2 * (c - lam) - 8.0 * t_q * zdot**3 / (3.0 * math.pi)) / w
+            r = (zdot**2 * (c - lam) - 8.0 * t_q * _libm(_cube, zdot) / (3.0 * math.pi)) / w
             r -= 4.0 * f_c * zdot / (math.pi * w)
         else:
             # SL50 loop 70: [c ż_r − (L ż_r + T ż_r² + F)]², ż_r = .70711 Ż
@@ -899,7 +931,7 @@ def _sl_method(
             air = 0.0
             if terms.air_on:
                 u2 = (terms.air_area_m2 * z / terms.air_volume_m3) ** 2
-                air = np.abs(terms.gas_constant_J * np.log1p(-u2))
+                air = np.abs(terms.gas_constant_J * _libm(_log1p, -u2))
             r = 0.5 * z**2 * (k - terms.spring_rate_N_per_m) - 0.5 * air
         else:
             # SL50 loop 75: k z_r − (k_s z_r + |MRT/(V0 − A z_r) − MRT/(V0 + A z_r)|·½A)
@@ -956,7 +988,8 @@ def _sl_method(
 # _harmonic_loop): there were as many of them as fixed points (158 000 in chapter 8, 128 000
 # in chapter 7), each some 20 microseconds of NumPy on one number. They are NumPy's
 # operations on a double: its ``x ** 2`` of a scalar is ``pow(x, 2.0)`` (passed as ``two``,
-# as above), of a 0-d array ``x * x``, and its log1p is the C library's, as numba's.
+# as above), of a 0-d array ``x * x``, and the log1p of energy_stiffness is the C library's
+# (_libm), as numba's.
 # Numba is imported, and the loops compiled or loaded from numba's cache, at the first
 # iteration, not at import.
 _FIXED_POINT_CONVERGED, _DAMPING_CAPPED, _AMPLITUDE_FLOOR, _DENOMINATOR_CAPPED, _NO_FIXED_POINT = (
