@@ -9,6 +9,9 @@ under test.
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -443,7 +446,7 @@ def test_sm50_duration_runs_five_seconds_plus_the_windows(linear):
     np.testing.assert_allclose(true.ms_acceleration, acc, rtol=2e-2)  # transient decayed
 
 
-#: Prints the bits of SLEM's and SLFM's coefficients and spectra for two cases, field spectrum.
+#: Prints the bits of SLEM's and SLFM's coefficients and spectra for three cases, field spectrum.
 _SL_BITS = """
 from suspension_lib.params import ParameterSet
 from suspension_lib.stochastic import linearization, spectra
@@ -465,10 +468,6 @@ def test_sl_methods_give_the_same_bits_with_and_without_numpys_avx512():
     (``NPY_DISABLE_CPU_FEATURES``, NumPy 2.4's names of the x86-64 AVX-512 groups) as in
     one that uses what the processor has. On a processor without AVX-512 both runs are
     NumPy's ordinary code and the test checks nothing beyond determinism."""
-    import os
-    import subprocess
-    import sys
-
     runs = []
     for disable in ("", "X86_V4 AVX512_ICL AVX512_SPR"):
         env = {k: v for k, v in os.environ.items() if k != "NPY_DISABLE_CPU_FEATURES"}
